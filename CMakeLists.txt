@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.22)
+project(ishape VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O2 rather than CMake's default -O3: the same speed here and faster CGAL compiles on 2 cores.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Determinism (DESIGN.md contract 2): every machine computes the same keys and priorities, so no
+# fused multiply-add contraction, no fast-math and no -march=native anywhere.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+option(ISHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ISHAPE_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# --- core, io: no CGAL --------------------------------------------------------------------------
+add_library(ishape_core
+  src/core/atomic_file.cpp
+  src/core/canonical_points.cpp
+  src/core/stage_timer.cpp)
+target_include_directories(ishape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+add_library(ishape_io
+  src/io/read_points.cpp
+  src/io/write_polygon.cpp)
+target_link_libraries(ishape_io PUBLIC ishape_core)
+
+# --- delaunay: the only module that includes CGAL's triangulations -------------------------------
+add_library(ishape_delaunay
+  src/delaunay/flat_dt2.cpp)
+target_link_libraries(ishape_delaunay PUBLIC ishape_core PRIVATE CGAL::CGAL)
+target_precompile_headers(ishape_delaunay PRIVATE src/delaunay/cgal_pch.h)
+
+# --- recon2d: flat arrays only -------------------------------------------------------------------
+add_library(ishape_recon2d
+  src/recon2d/bc0_2d.cpp
+  src/recon2d/label_state2d.cpp
+  src/recon2d/inflate2d.cpp
+  src/recon2d/sculpt2d.cpp
+  src/recon2d/extract_polygon.cpp
+  src/recon2d/reconstruct2d.cpp)
+target_link_libraries(ishape_recon2d PUBLIC ishape_delaunay)
+
+# --- the command line ----------------------------------------------------------------------------
+add_executable(ishape
+  tools/ishape_main.cpp
+  tools/cmd_reconstruct.cpp
+  tools/cmd_bc0.cpp
+  tools/cli_common.cpp)
+target_link_libraries(ishape PRIVATE ishape_recon2d ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(ishape_gen_curve tools/gen_curve.cpp)
+target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)
+
+# --- synthetic curves with known polygons (tests, benchmarks, the default input) -----------------
+add_library(ishape_synth src/synth/curves2d.cpp)
+target_link_libraries(ishape_synth PUBLIC ishape_core)
+
+if(ISHAPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ISHAPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,56 @@
+#include "cli_common.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "ishape/core/atomic_file.h"
+#include "ishape/io/read_points.h"
+
+namespace ishape::cli {
+
+void add_common_options(CLI::App& app, CommonOptions& opts) {
+  app.add_option("--report", opts.report_path, "write counts and per-stage seconds as JSON");
+  app.add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
+  app.add_flag("--progress", opts.progress,
+               "announce each stage on stderr (default when stderr is a terminal)");
+}
+
+PointSet load_points(const std::string& path, StageTimer& timer) {
+  timer.start("read");
+  PointSet set = with_file(path, [&] { return read_points(path); });
+  timer.stop();
+  return set;
+}
+
+nlohmann::json base_report(const std::string& input, const PointSet& points,
+                           const StageTimer& timer) {
+  nlohmann::json r;
+  r["input"] = input;
+  r["dimension"] = points.dim;
+  r["input_points"] = points.input_count;
+  r["duplicates_merged"] = points.duplicates_merged;
+  r["points"] = points.points.size();
+  nlohmann::json seconds = nlohmann::json::object();
+  for (const auto& [stage, s] : timer.seconds()) seconds[stage] = s;
+  seconds["total"] = timer.total();
+  r["seconds"] = seconds;
+  return r;
+}
+
+void write_report(const std::string& path, const nlohmann::json& report) {
+  AtomicFile f(path);
+  f.write(report.dump(2) + "\n");
+  f.commit();
+}
+
+std::string extension_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace ishape::cli

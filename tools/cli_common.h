@@ -1,0 +1,52 @@
+// Shared pieces of the ishape subcommands: options every command takes, loading the input with
+// errors that name the file, reports, exit codes.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ishape/core/canonical_points.h"
+#include "ishape/core/errors.h"
+#include "ishape/core/stage_timer.h"
+
+namespace ishape::cli {
+
+// Exit codes (documented in README.md).
+enum Exit : int { kOk = 0, kBadInput = 1, kUsage = 2, kOutputFailed = 3, kInternal = 4 };
+
+struct CommonOptions {
+  std::string report_path;
+  bool quiet = false;
+  bool progress = false;  // stage lines on stderr; on by default when stderr is a terminal
+};
+
+void add_common_options(CLI::App& app, CommonOptions& opts);
+
+// Runs f; an InputError it throws is rethrown with `path: ` in front, so every message about the
+// input names the file.
+template <class F>
+auto with_file(const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+// Reads and canonicalizes `path`; the timer gets stage "read".
+PointSet load_points(const std::string& path, StageTimer& timer);
+
+// The report's common part: input counts and per-stage seconds.
+nlohmann::json base_report(const std::string& input, const PointSet& points,
+                           const StageTimer& timer);
+void write_report(const std::string& path, const nlohmann::json& report);
+
+// Lower-cased extension of `path` including the dot, or "".
+std::string extension_of(const std::string& path);
+
+// Thrown for a problem in the command's arguments that CLI11 cannot see (e.g. an output extension).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace ishape::cli

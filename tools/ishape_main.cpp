@@ -1,0 +1,40 @@
+// ishape: the intrinsic shape of a point cloud (see README.md).
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "ishape/core/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace ishape::cli;
+  CLI::App app{"ishape: the intrinsic shape of a point cloud - a closed, manifold boundary "
+               "through the points, with no parameters to tune"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "ishape 0.1.0");
+  const std::vector<Subcommand> commands = {add_reconstruct(app), add_bc0(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+  try {
+    for (const Subcommand& c : commands)
+      if (c.app->parsed()) return c.run();
+    return kUsage;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "ishape: error: %s\n", e.what());
+    return kUsage;
+  } catch (const ishape::InputError& e) {
+    std::fprintf(stderr, "ishape: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const ishape::OutputError& e) {
+    std::fprintf(stderr, "ishape: error: %s\n", e.what());
+    return kOutputFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ishape: internal error: %s\n", e.what());
+    return kInternal;
+  }
+}
