@@ -67,10 +67,10 @@ target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)
 add_library(ishape_synth src/synth/curves2d.cpp)
 target_link_libraries(ishape_synth PUBLIC ishape_core)
 
+# bench/ always defines the 2-opt baseline library (the tests compare with it); its benchmark
+# programs are built only with ISHAPE_BUILD_BENCH.
+add_subdirectory(bench)
 if(ISHAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(ISHAPE_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()

@@ -1,0 +1,102 @@
+// The command line on good and bad input: documented exit codes, a one-line error naming the
+// file, and no output file left behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "test_paths.h"
+
+namespace ishape {
+
+namespace {
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = test::ishape_binary() + " " + args + " 2>&1 >/dev/null";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string dir() {
+  static const std::string d = test::temp_dir("cli");
+  return d;
+}
+
+std::string file(const std::string& name, const std::string& content) {
+  const std::string path = dir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+void expect_input_error(const std::string& in, const std::string& problem) {
+  const std::string out = dir() + "/out.svg";
+  std::filesystem::remove(out);
+  const Result r = run("reconstruct " + in + " -o " + out);
+  SCOPED_TRACE(in);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(in), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  for (const auto& e : std::filesystem::directory_iterator(dir()))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+}  // namespace
+
+TEST(CliErrors, BadInputsEndWithOneLineNamingTheFileAndNoOutput) {
+  expect_input_error(dir() + "/missing.xy", "cannot open");
+  expect_input_error(file("empty.xy", ""), "empty");
+  expect_input_error(file("nan.xy", "0 0\n1 0\nnan 1\n"), "line 3");
+  expect_input_error(file("inf.xy", "0 0\n1 0\n1 -inf\n"), "NaN or infinite");
+  expect_input_error(file("two.xy", "0 0\n1 1\n"), "at least 3");
+  expect_input_error(file("collinear.xy", "0 0\n1 1\n2 2\n5 5\n"), "collinear");
+  expect_input_error(file("trunc.ply",
+                          "ply\nformat binary_little_endian 1.0\nelement vertex 5\n"
+                          "property double x\nproperty double y\nend_header\n0123456789"),
+                     "truncated");
+}
+
+TEST(CliErrors, UsageErrorsExitWithTwo) {
+  const std::string in = file("ok.xy", "0 0\n1 0\n0 1\n1 1\n");
+  EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.png").code, 2);
+  EXPECT_EQ(run("reconstruct " + in).code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST(CliErrors, GoodInputWritesEveryFormatAndAReport) {
+  const std::string in = file("square.xy", "0 0\n4 0\n4 4\n0 4\n2 0.5\n");
+  for (const char* ext : {".obj", ".xy", ".svg"}) {
+    const std::string out = dir() + "/sq" + ext;
+    const Result r = run("reconstruct " + in + " -o " + out + " --quiet --report " + dir() + "/r.json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_TRUE(std::filesystem::exists(out));
+  }
+  std::ifstream xy(dir() + "/sq.xy");
+  std::string all((std::istreambuf_iterator<char>(xy)), {});
+  EXPECT_EQ(all, "0 0\n2 0.5\n4 0\n4 4\n0 4\n");
+  std::ifstream rep(dir() + "/r.json");
+  std::string json((std::istreambuf_iterator<char>(rep)), {});
+  EXPECT_NE(json.find("\"boundary_vertices\": 5"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"dominantly_interior_count\": 0"), std::string::npos);
+  EXPECT_EQ(run("bc0 " + in + " -o " + dir() + "/b.svg -q").code, 0);
+  EXPECT_EQ(run("bc0 " + in + " -o " + dir() + "/b.obj -q").code, 0);
+  EXPECT_EQ(run("reconstruct --help").code, 0);
+  EXPECT_EQ(run("bc0 --help").code, 0);
+}
+
+}  // namespace ishape

@@ -1,0 +1,23 @@
+#include "test_paths.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace ishape::test {
+
+std::string shared_data_dir() {
+  const char* env = std::getenv("ISHAPE_SHARED_DATA");
+  const std::string dir = env ? env : ISHAPE_DEFAULT_SHARED_DATA;
+  return std::filesystem::is_directory(dir) ? dir : "";
+}
+
+std::string ishape_binary() { return ISHAPE_BINARY; }
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ishape_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace ishape::test
