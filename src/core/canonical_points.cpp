@@ -1,16 +1,12 @@
 #include "ishape/core/canonical_points.h"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <numeric>
 #include <tuple>
 
 namespace ishape {
-
-namespace {
-bool lex_less(const Point3& a, const Point3& b) {
-  return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-}
-}  // namespace
 
 PointSet canonicalize(std::vector<Point3> raw, int dim) {
   for (Point3& p : raw) {  // -0.0 == 0.0 compares equal; store one spelling so outputs agree too
@@ -18,20 +14,30 @@ PointSet canonicalize(std::vector<Point3> raw, int dim) {
     if (p.y == 0.0) p.y = 0.0;
     if (p.z == 0.0) p.z = 0.0;
   }
-  std::vector<std::uint64_t> order(raw.size());
-  std::iota(order.begin(), order.end(), std::uint64_t{0});
-  // Stable, so the first copy of a duplicate keeps the smallest input index.
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint64_t a, std::uint64_t b) { return lex_less(raw[a], raw[b]); });
+  // Sort (point, input index) records: the full key is a strict order (so a parallel sort is
+  // deterministic), and the first copy of a duplicate comes first, keeping its smallest index.
+  struct Rec {
+    Point3 p;
+    std::uint64_t index;
+  };
+  std::vector<Rec> recs(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) recs[i] = {raw[i], i};
+  std::vector<Point3>().swap(raw);
+  tbb::parallel_sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) {
+    if (a.p.x != b.p.x) return a.p.x < b.p.x;
+    if (a.p.y != b.p.y) return a.p.y < b.p.y;
+    if (a.p.z != b.p.z) return a.p.z < b.p.z;
+    return a.index < b.index;
+  });
   PointSet set;
   set.dim = dim;
-  set.input_count = raw.size();
-  set.points.reserve(raw.size());
-  set.first_input_index.reserve(raw.size());
-  for (std::uint64_t i : order) {
-    if (!set.points.empty() && set.points.back() == raw[i]) continue;
-    set.points.push_back(raw[i]);
-    set.first_input_index.push_back(i);
+  set.input_count = recs.size();
+  set.points.reserve(recs.size());
+  set.first_input_index.reserve(recs.size());
+  for (const Rec& r : recs) {
+    if (!set.points.empty() && set.points.back() == r.p) continue;
+    set.points.push_back(r.p);
+    set.first_input_index.push_back(r.index);
   }
   set.duplicates_merged = set.input_count - set.points.size();
   return set;

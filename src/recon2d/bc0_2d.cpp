@@ -2,50 +2,111 @@
 #include "ishape/recon2d/bc0_2d.h"
 
 #include <algorithm>
+#include <bit>
+#include <utility>
+#include <cstdint>
 
+#include "ishape/core/parallel.h"
 #include "ishape/core/union_find.h"
 
 namespace ishape {
 
-std::vector<EdgeId> edges_by_key(const FlatDt2& dt) {
-  // Sort (length², vertex pair, id) records: contiguous keys sort several times faster than ids
-  // with an indirect comparator.
-  struct Rec {
-    double len2;
-    std::array<VertexId, 2> v;
-    EdgeId e;
+namespace {
+// An edge with its key, contiguous so sorting and partitioning touch one array.
+struct KeyedEdge {
+  double len2;
+  std::array<VertexId, 2> v;
+  EdgeId e;
+  bool operator<(const KeyedEdge& o) const {
+    if (len2 != o.len2) return len2 < o.len2;
+    return v < o.v;
+  }
+};
+
+// Whether the vertex c opposite edge a-b lies clearly inside the circle with diameter a-b
+// (angle acb obtuse by a margin far above rounding error). Then a-b is strictly the longest edge
+// of triangle abc and, by the cycle property, not in the EMST. The margin makes the filter
+// conservative: an edge it keeps may be non-Gabriel, an edge it drops never is in the EMST.
+bool clearly_inside_diametral_circle(const Point2& a, const Point2& b, const Point2& c) {
+  const double ux = a.x - c.x, uy = a.y - c.y, vx = b.x - c.x, vy = b.y - c.y;
+  const double dot = ux * vx + uy * vy;
+  return dot < -1e-9 * (ux * ux + uy * uy + vx * vx + vy * vy);
+}
+// Sorts by key: an LSD radix sort on the bits of the squared length (non-negative doubles sort
+// like their bit patterns), then runs of equal length put in vertex-pair order.
+void sort_by_key(std::vector<KeyedEdge>& k) {
+  constexpr int kBits = 16;
+  constexpr std::size_t kBuckets = std::size_t(1) << kBits;
+  std::vector<KeyedEdge> tmp(k.size());
+  std::vector<std::uint32_t> count(kBuckets);
+  auto digit = [](const KeyedEdge& x, int shift) {
+    return std::size_t(std::bit_cast<std::uint64_t>(x.len2 + 0.0) >> shift) & (kBuckets - 1);
   };
-  std::vector<Rec> recs(dt.num_edges());
-  for (EdgeId e = 0; e < dt.num_edges(); ++e) recs[e] = {dt.edge_len2[e], dt.edge_v[e], e};
-  std::sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) {
-    if (a.len2 != b.len2) return a.len2 < b.len2;
-    return a.v < b.v;
-  });
-  std::vector<EdgeId> out(recs.size());
-  for (std::size_t i = 0; i < recs.size(); ++i) out[i] = recs[i].e;
+  for (int shift = 0; shift < 64; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const KeyedEdge& x : k) ++count[digit(x, shift)];
+    if (!k.empty() && count[digit(k[0], shift)] == k.size()) continue;  // one value: skip pass
+    std::uint32_t sum = 0;
+    for (auto& c : count) sum += std::exchange(c, sum);
+    for (const KeyedEdge& x : k) tmp[count[digit(x, shift)]++] = x;
+    k.swap(tmp);
+  }
+  for (std::size_t i = 0; i < k.size();) {
+    std::size_t j = i + 1;
+    while (j < k.size() && k[j].len2 == k[i].len2) ++j;
+    if (j - i > 1) std::sort(k.begin() + i, k.begin() + j);
+    i = j;
+  }
+}
+}  // namespace
+
+std::vector<EdgeId> edges_by_key(const FlatDt2& dt) {
+  std::vector<KeyedEdge> k(dt.num_edges());
+  for (EdgeId e = 0; e < dt.num_edges(); ++e) k[e] = {dt.edge_len2[e], dt.edge_v[e], e};
+  sort_by_key(k);
+  std::vector<EdgeId> out(k.size());
+  for (std::size_t i = 0; i < k.size(); ++i) out[i] = k[i].e;
   return out;
 }
 
-std::vector<EdgeId> emst_2d(const FlatDt2& dt, const std::vector<EdgeId>& by_key) {
+std::vector<EdgeId> emst_2d(const FlatDt2& dt) {
+  // Kruskal over the Delaunay edges that may be Gabriel edges (EMST ⊆ Gabriel graph): on curve
+  // samples that is about 40% of them, and the result equals Kruskal over all edges.
+  std::vector<std::uint8_t> keep(dt.num_edges());
+  parallel_for_range(dt.num_edges(), [&](std::size_t e) {
+    const auto [a, b] = dt.edge_v[e];
+    bool drop = false;
+    for (TriangleId t : dt.edge_t[e]) {
+      if (dt.is_infinite(t)) continue;
+      VertexId c = dt.tri_v[t][0] ^ dt.tri_v[t][1] ^ dt.tri_v[t][2] ^ a ^ b;  // the third vertex
+      if (clearly_inside_diametral_circle(dt.points[a], dt.points[b], dt.points[c])) drop = true;
+    }
+    keep[e] = !drop;
+  });
+  std::vector<KeyedEdge> k;
+  k.reserve(dt.num_vertices() * std::size_t(2));
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    if (keep[e]) k.push_back({dt.edge_len2[e], dt.edge_v[e], e});
+  sort_by_key(k);
   UnionFind uf(dt.num_vertices());
   std::vector<EdgeId> tree;
   tree.reserve(dt.num_vertices());
-  for (EdgeId e : by_key) {
+  for (const KeyedEdge& x : k) {
     if (uf.components() == 1) break;
-    if (uf.unite(dt.edge_v[e][0], dt.edge_v[e][1])) tree.push_back(e);
+    if (uf.unite(x.v[0], x.v[1])) tree.push_back(x.e);
   }
   std::sort(tree.begin(), tree.end());
   return tree;
 }
 
-std::vector<EdgeId> bc0_greedy_2d(const FlatDt2& dt, const std::vector<EdgeId>& by_key) {
+std::vector<EdgeId> bc0_greedy_2d(const FlatDt2& dt) {
   const VertexId n = dt.num_vertices();
   UnionFind uf(n);
   std::vector<std::uint8_t> degree(n, 0);
   std::size_t low_degree = n;  // vertices with degree < 2
   std::vector<EdgeId> bc;
   bc.reserve(2 * std::size_t(n));
-  for (EdgeId e : by_key) {
+  for (EdgeId e : edges_by_key(dt)) {
     if (uf.components() == 1 && low_degree == 0) break;
     const auto [a, b] = dt.edge_v[e];
     const bool joins = uf.unite(a, b);
@@ -58,24 +119,28 @@ std::vector<EdgeId> bc0_greedy_2d(const FlatDt2& dt, const std::vector<EdgeId>& 
   return bc;
 }
 
-std::vector<EdgeId> bc0_local_2d(const FlatDt2& dt, const std::vector<EdgeId>& by_key) {
+std::vector<EdgeId> bc0_local_2d(const FlatDt2& dt) {
   const VertexId n = dt.num_vertices();
-  // Two smallest-key edges per vertex: the key scan meets each vertex's edges in key order.
-  std::vector<std::uint8_t> taken(n, 0);
-  std::vector<EdgeId> bc = emst_2d(dt, by_key);
-  std::size_t open = n;
-  for (EdgeId e : by_key) {
-    if (open == 0) break;
-    bool take = false;
-    for (VertexId v : dt.edge_v[e])
-      if (taken[v] < 2) {
-        take = true;
-        if (++taken[v] == 2) --open;
+  std::vector<std::uint8_t> in_bc(dt.num_edges(), 0);
+  for (EdgeId e : emst_2d(dt)) in_bc[e] = 1;
+  // The two smallest-key edges at each vertex, by one streaming pass over the edges.
+  std::vector<std::array<EdgeId, 2>> best(n, {kNone, kNone});
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    for (VertexId v : dt.edge_v[e]) {
+      auto& b = best[v];
+      if (b[1] != kNone && !dt.edge_less(e, b[1])) continue;
+      if (b[0] == kNone || dt.edge_less(e, b[0])) {
+        b[1] = b[0];
+        b[0] = e;
+      } else {
+        b[1] = e;
       }
-    if (take) bc.push_back(e);
-  }
-  std::sort(bc.begin(), bc.end());
-  bc.erase(std::unique(bc.begin(), bc.end()), bc.end());
+    }
+  for (const auto& b : best) in_bc[b[0]] = in_bc[b[1]] = 1;
+  std::vector<EdgeId> bc;
+  bc.reserve(2 * std::size_t(n));
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    if (in_bc[e]) bc.push_back(e);
   return bc;
 }
 

@@ -11,8 +11,7 @@
 namespace ishape {
 
 std::vector<EdgeId> bc0_2d(const FlatDt2& dt, Bc0Kind kind) {
-  const std::vector<EdgeId> by_key = edges_by_key(dt);
-  return kind == Bc0Kind::greedy ? bc0_greedy_2d(dt, by_key) : bc0_local_2d(dt, by_key);
+  return kind == Bc0Kind::greedy ? bc0_greedy_2d(dt) : bc0_local_2d(dt);
 }
 
 Reconstruction2d reconstruct_2d(const FlatDt2& dt, Bc0Kind kind, StageTimer& timer) {

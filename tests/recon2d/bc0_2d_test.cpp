@@ -27,21 +27,19 @@ std::vector<Point2> random_points(std::uint64_t seed, int n) {
 TEST(Bc0_2d, GreedyAlgorithm1EqualsEmstPlusTwoShortestEdges) {
   for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
     auto run = test::run_2d(random_points(seed, 2000));
-    const auto by_key = edges_by_key(run.dt);
-    EXPECT_EQ(bc0_greedy_2d(run.dt, by_key), bc0_local_2d(run.dt, by_key)) << "seed " << seed;
+    EXPECT_EQ(bc0_greedy_2d(run.dt), bc0_local_2d(run.dt)) << "seed " << seed;
   }
   // Also on a lattice, where every length ties and only the key's vertex order decides.
   std::vector<Point2> lattice;
   for (int x = 0; x < 20; ++x)
     for (int y = 0; y < 15; ++y) lattice.push_back({double(x), double(y)});
   auto run = test::run_2d(lattice);
-  const auto by_key = edges_by_key(run.dt);
-  EXPECT_EQ(bc0_greedy_2d(run.dt, by_key), bc0_local_2d(run.dt, by_key));
+  EXPECT_EQ(bc0_greedy_2d(run.dt), bc0_local_2d(run.dt));
 }
 
 TEST(Bc0_2d, EveryVertexHasDegreeTwoAndTheComplexIsConnected) {
   auto run = test::run_2d(random_points(9, 3000));
-  const auto bc = bc0_local_2d(run.dt, edges_by_key(run.dt));
+  const auto bc = bc0_local_2d(run.dt);
   std::vector<int> degree(run.dt.num_vertices(), 0);
   UnionFind uf(run.dt.num_vertices());
   for (EdgeId e : bc) {
@@ -54,14 +52,14 @@ TEST(Bc0_2d, EveryVertexHasDegreeTwoAndTheComplexIsConnected) {
 
 TEST(Bc0_2d, EmstHasNMinusOneEdges) {
   auto run = test::run_2d(random_points(11, 500));
-  EXPECT_EQ(emst_2d(run.dt, edges_by_key(run.dt)).size(), 499u);
+  EXPECT_EQ(emst_2d(run.dt).size(), 499u);
 }
 
 TEST(Bc0_2d, TiesAreBrokenByLexicographicVertexOrder) {
   // A square with its center: every corner's second edge is a tie between two equal sides, and
   // the smaller vertex pair wins. Ids: (0,0)=0 (0,2)=1 (1,1)=2 (2,0)=3 (2,2)=4.
   auto run = test::run_2d({{2, 2}, {0, 0}, {1, 1}, {2, 0}, {0, 2}});
-  const auto bc = edge_set(run.dt, bc0_local_2d(run.dt, edges_by_key(run.dt)));
+  const auto bc = edge_set(run.dt, bc0_local_2d(run.dt));
   const std::set<std::array<VertexId, 2>> expected = {{0, 1}, {0, 2}, {0, 3}, {1, 2},
                                                       {1, 4}, {2, 3}, {2, 4}};
   EXPECT_EQ(bc, expected);
@@ -74,7 +72,7 @@ TEST(Bc0_2d, ConvexPolygonBc0IsItsBoundary) {
   const double angles[] = {0.0, 0.7, 1.3, 2.2, 2.9, 3.6, 4.4, 5.1, 5.7};
   for (double a : angles) p.push_back({std::cos(a), std::sin(a)});
   auto run = test::run_2d(p);
-  const auto bc = bc0_local_2d(run.dt, edges_by_key(run.dt));
+  const auto bc = bc0_local_2d(run.dt);
   EXPECT_EQ(bc.size(), p.size());
   for (EdgeId e : bc) {
     // every BC0 edge is a hull edge: one of its triangles is infinite

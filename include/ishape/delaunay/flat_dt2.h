@@ -14,8 +14,8 @@ namespace ishape {
 //
 // Vertices are the canonical point ids 0..n-1; the infinite vertex is `infinite_vertex()` == n.
 // Every finite edge has exactly two triangles; those beyond the convex hull are infinite.
-// Triangles are listed in a canonical order (by their sorted vertex triple) so nothing depends on
-// CGAL's memory layout.
+// Triangle and edge ids are deterministic for a given point set but carry no meaning: every
+// priority and every output order compares vertex tuples, never ids.
 struct FlatDt2 {
   std::vector<Point2> points;                  // by vertex id
   std::vector<std::array<VertexId, 3>> tri_v;  // counter-clockwise
@@ -51,5 +51,6 @@ struct FlatDt2 {
 // Delaunay triangulation of canonical points (sorted, distinct). Throws InputError when fewer than
 // 3 points are given or all are collinear.
 FlatDt2 delaunay_2d(std::span<const Point2> points);
+
 
 }  // namespace ishape
