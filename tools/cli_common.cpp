@@ -14,6 +14,12 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
   app.add_flag("--quiet,-q", opts.quiet, "print nothing but errors");
   app.add_flag("--progress", opts.progress,
                "announce each stage on stderr (default when stderr is a terminal)");
+  app.add_option("--threads", opts.threads, "worker threads (default: all cores; same result)")
+      ->check(CLI::Range(1, 1024));
+}
+
+bool show_progress(const CommonOptions& opts) {
+  return !opts.quiet && (opts.progress || isatty(STDERR_FILENO));
 }
 
 PointSet load_points(const std::string& path, StageTimer& timer) {

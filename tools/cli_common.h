@@ -3,6 +3,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <tbb/global_control.h>
 #include <string>
 
 #include "ishape/core/canonical_points.h"
@@ -18,7 +20,23 @@ struct CommonOptions {
   std::string report_path;
   bool quiet = false;
   bool progress = false;  // stage lines on stderr; on by default when stderr is a terminal
+  int threads = 0;        // 0: all cores
 };
+
+// Limits TBB to `threads` workers while alive (results never depend on it: contract 2).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads) {
+    if (threads > 0)
+      control_.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  }
+
+ private:
+  std::optional<tbb::global_control> control_;
+};
+
+// Whether stage lines go to stderr.
+bool show_progress(const CommonOptions& opts);
 
 void add_common_options(CLI::App& app, CommonOptions& opts);
 

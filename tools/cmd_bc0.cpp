@@ -1,10 +1,9 @@
 // ishape bc0 IN -o OUT: the Minimum Boundary Complex only (fast visualization).
-#include <unistd.h>
-
 #include "cli_common.h"
 #include "commands.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/io/write_polygon.h"
+#include "ishape/recon2d/bc0_2d.h"
 #include "ishape/recon2d/reconstruct2d.h"
 
 namespace ishape::cli {
@@ -19,7 +18,8 @@ int run_bc0(const Bc0Options& o) {
   const std::string ext = extension_of(o.output);
   if (ext != ".obj" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (2D BC0: .obj .svg)");
-  StageTimer timer(!o.common.quiet && (o.common.progress || isatty(STDERR_FILENO)));
+  const ThreadLimit threads(o.common.threads);
+  StageTimer timer(show_progress(o.common));
   const PointSet points = load_points(o.input, timer);
   if (points.dim != 2)
     throw InputError(o.input + ": 3D point set; this version computes 2D BC0 only");
@@ -29,9 +29,7 @@ int run_bc0(const Bc0Options& o) {
   const std::vector<EdgeId> bc0 =
       bc0_2d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local);
   timer.start("write");
-  std::vector<std::array<VertexId, 2>> edges;
-  edges.reserve(bc0.size());
-  for (EdgeId e : bc0) edges.push_back(dt.edge_v[e]);
+  std::vector<std::array<VertexId, 2>> edges = vertex_pairs(dt, bc0);
   if (ext == ".obj") {
     write_edges_obj(o.output, points, edges);
   } else {

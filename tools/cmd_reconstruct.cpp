@@ -1,10 +1,9 @@
 // ishape reconstruct IN -o OUT: the closed boundary through the points.
-#include <unistd.h>
-
 #include "cli_common.h"
 #include "commands.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/io/write_polygon.h"
+#include "ishape/recon2d/bc0_2d.h"
 #include "ishape/recon2d/reconstruct2d.h"
 
 namespace ishape::cli {
@@ -21,7 +20,8 @@ int run_reconstruct(const ReconstructOptions& o) {
   if (ext != ".obj" && ext != ".xy" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext +
                      "' (2D results: .obj .xy .svg)");
-  StageTimer timer(!o.common.quiet && (o.common.progress || isatty(STDERR_FILENO)));
+  const ThreadLimit threads(o.common.threads);
+  StageTimer timer(show_progress(o.common));
   const PointSet points = load_points(o.input, timer);
   if (points.dim != 2)
     throw InputError(o.input + ": 3D point set; this version reconstructs 2D point sets only");
@@ -39,8 +39,7 @@ int run_reconstruct(const ReconstructOptions& o) {
     SvgLayers layers;
     layers.polygon = r.polygon;
     layers.highlighted = r.dominantly_interior;
-    if (o.show_bc0)
-      for (EdgeId e : r.bc0) layers.edges.push_back(dt.edge_v[e]);
+    if (o.show_bc0) layers.edges = vertex_pairs(dt, r.bc0);
     layers.title = "ishape reconstruct " + o.input;
     write_svg(o.output, points, layers);
   }

@@ -144,4 +144,12 @@ std::vector<EdgeId> bc0_local_2d(const FlatDt2& dt) {
   return bc;
 }
 
+std::vector<std::array<VertexId, 2>> vertex_pairs(const FlatDt2& dt, const std::vector<EdgeId>& ids) {
+  std::vector<std::array<VertexId, 2>> pairs;
+  pairs.reserve(ids.size());
+  for (EdgeId e : ids) pairs.push_back(dt.edge_v[e]);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace ishape

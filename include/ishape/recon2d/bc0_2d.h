@@ -25,4 +25,7 @@ std::vector<EdgeId> bc0_greedy_2d(const FlatDt2& dt);
 // Returns edge ids, sorted.
 std::vector<EdgeId> bc0_local_2d(const FlatDt2& dt);
 
+// The vertex pairs of edge ids, in increasing pair order (the canonical order for output).
+std::vector<std::array<VertexId, 2>> vertex_pairs(const FlatDt2& dt, const std::vector<EdgeId>& ids);
+
 }  // namespace ishape
