@@ -8,3 +8,8 @@ if(ISHAPE_BUILD_BENCH)
   target_link_libraries(ishape_bench_2d PRIVATE ishape_recon2d ishape_synth CGAL::CGAL CLI11::CLI11)
   target_precompile_headers(ishape_bench_2d REUSE_FROM ishape_delaunay)
 endif()
+
+if(ISHAPE_BUILD_BENCH)
+  add_executable(ishape_bench_quality_2d bench_quality_2d.cpp)
+  target_link_libraries(ishape_bench_quality_2d PRIVATE ishape_recon2d ishape_synth ishape_tsp_baseline CLI11::CLI11)
+endif()

@@ -145,6 +145,10 @@ const char* family_name(Family f) {
     case Family::non_uniform: return "non-uniform";
     case Family::sharp: return "sharp";
     case Family::close_parallel: return "close-parallel";
+    case Family::very_sparse: return "very-sparse";
+    case Family::very_non_uniform: return "very-non-uniform";
+    case Family::very_sharp: return "very-sharp";
+    case Family::very_close: return "very-close";
   }
   return "?";
 }
@@ -170,23 +174,29 @@ std::vector<GroundTruth> ground_truth_family(Family f, int count, std::uint64_t 
         spacing = [h](double) { return h; };
         break;
       }
-      case Family::sparse: {
-        const double h = extent * (0.03 + 0.02 * uniform01(seed));
+      case Family::sparse:
+      case Family::very_sparse: {
+        const double h = f == Family::sparse ? extent * (0.03 + 0.02 * uniform01(seed))
+                                             : extent * (0.05 + 0.03 * uniform01(seed));
         spacing = [h](double) { return h; };
         break;
       }
-      case Family::non_uniform: {
+      case Family::non_uniform:
+      case Family::very_non_uniform: {
         const double h = curve_length(curve) / 400;
         const double ph = uniform01(seed);
-        spacing = [h, ph](double t) {
-          return h * std::pow(4.0, 0.5 * (1 + std::sin(2 * kPi * (t + ph))));
+        const double factor = f == Family::non_uniform ? 4.0 : 8.0;
+        spacing = [h, ph, factor](double t) {
+          return h * std::pow(factor, 0.5 * (1 + std::sin(2 * kPi * (t + ph))));
         };
         break;
       }
-      case Family::sharp: {
+      case Family::sharp:
+      case Family::very_sharp: {
         // Stars with narrow tips and U outlines: corners kept, spacing fine enough for the tips.
-        if (i % 2 == 0) {
-          curve = star(4 + i % 5, 25 + 25 * uniform01(seed)), shape = "sharp-star";
+        if (i % 2 == 0 || f == Family::very_sharp) {
+          const double tip = f == Family::sharp ? 25 + 25 * uniform01(seed) : 12 + 13 * uniform01(seed);
+          curve = star(4 + i % 5, tip), shape = "sharp-star";
         } else {
           curve = u_shape(0.3, 0.3, 1.5), shape = "u-corners";
         }
@@ -194,11 +204,13 @@ std::vector<GroundTruth> ground_truth_family(Family f, int count, std::uint64_t 
         spacing = [h](double) { return h; };
         break;
       }
-      case Family::close_parallel: {
-        // Two parts of the curve 2.5-4 spacings apart: the slot and arms of a thin U, the two
-        // sides of a needle-like ellipse.
+      case Family::close_parallel:
+      case Family::very_close: {
+        // Two parts of the curve 2.5-4 (very: 1.5-2.5) spacings apart: the slot and arms of a thin
+        // U, the two sides of a needle-like ellipse.
         const double h = 0.01;
-        const double gap = (2.5 + 1.5 * uniform01(seed)) * h;
+        const double gap = (f == Family::close_parallel ? 2.5 + 1.5 * uniform01(seed)
+                                                        : 1.5 + 1.0 * uniform01(seed)) * h;
         if (i % 2 == 0) {
           curve = u_shape(gap, gap, 60 * h), shape = "thin-u";
         } else {

@@ -1,7 +1,10 @@
 #include "test_paths.h"
 
 #include <cstdlib>
+#include <unistd.h>
+
 #include <filesystem>
+#include <string>
 
 namespace ishape::test {
 
@@ -14,7 +17,9 @@ std::string shared_data_dir() {
 std::string ishape_binary() { return ISHAPE_BINARY; }
 
 std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ishape_test_" + name);
+  // One per process and name: ctest runs tests in parallel processes.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("ishape_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

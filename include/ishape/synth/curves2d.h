@@ -44,7 +44,12 @@ double curve_length(const Curve& curve);
 double curve_extent(const Curve& curve);
 
 // The ground-truth families of the 2D tests and benchmarks.
-enum class Family { dense, sparse, non_uniform, sharp, close_parallel };
+// The first five are the test families; the "very_" ones push each difficulty further (sparser,
+// more non-uniform, sharper, closer) to show where methods break (benchmarks only).
+enum class Family {
+  dense, sparse, non_uniform, sharp, close_parallel,
+  very_sparse, very_non_uniform, very_sharp, very_close
+};
 const char* family_name(Family f);
 
 struct GroundTruth {
