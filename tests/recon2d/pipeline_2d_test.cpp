@@ -6,6 +6,7 @@
 #include "ishape/recon2d/inflate2d.h"
 #include "ishape/recon2d/label_state2d.h"
 #include "ishape/recon2d/sculpt2d.h"
+#include "ishape/synth/curves2d.h"
 #include "polygon_check.h"
 #include "recon2d_test_util.h"
 
@@ -96,6 +97,24 @@ TEST(Pipeline2d, SculptDeltaAndCandidacy) {
     }
   }
   EXPECT_EQ(candidates, 4);  // all four triangles have one hull edge and c opposite it
+}
+
+}  // namespace ishape
+
+namespace ishape {
+
+TEST(Pipeline2d, DominantlyInteriorPointsAreReportedAndLieInside) {
+  // A uniform random cloud has no curve to find; sculpturing exposes most points and leaves a
+  // few that no removable triangle reaches. They are reported, and each lies strictly inside.
+  std::uint64_t state = 3;
+  std::vector<Point2> p;
+  for (int i = 0; i < 3000; ++i) p.push_back({synth::uniform01(state), synth::uniform01(state)});
+  auto run = test::run_2d(p);
+  ASSERT_EQ(test::simple_polygon_defect(run.dt.points, run.result.polygon), "");
+  EXPECT_GT(run.result.dominantly_interior.size(), 0u);
+  EXPECT_EQ(run.result.polygon.size() + run.result.dominantly_interior.size(), p.size());
+  for (VertexId v : run.result.dominantly_interior)
+    EXPECT_TRUE(test::strictly_inside(run.dt.points, run.result.polygon, run.dt.points[v]));
 }
 
 }  // namespace ishape

@@ -73,3 +73,18 @@ bool same_cycle(std::span<const VertexId> a, std::span<const VertexId> b) {
 }
 
 }  // namespace ishape::test
+
+#include <CGAL/Polygon_2_algorithms.h>
+
+namespace ishape::test {
+
+bool strictly_inside(std::span<const Point2> points, std::span<const VertexId> cycle,
+                     const Point2& q) {
+  std::vector<K::Point_2> poly;
+  poly.reserve(cycle.size());
+  for (VertexId v : cycle) poly.emplace_back(points[v].x, points[v].y);
+  return CGAL::bounded_side_2(poly.begin(), poly.end(), K::Point_2(q.x, q.y), K()) ==
+         CGAL::ON_BOUNDED_SIDE;
+}
+
+}  // namespace ishape::test

@@ -19,3 +19,11 @@ std::string simple_polygon_defect(std::span<const Point2> points, std::span<cons
 bool same_cycle(std::span<const VertexId> a, std::span<const VertexId> b);
 
 }  // namespace ishape::test
+
+namespace ishape::test {
+
+// Whether point q lies strictly inside the simple polygon `cycle` (CGAL's exact predicate).
+bool strictly_inside(std::span<const Point2> points, std::span<const VertexId> cycle,
+                     const Point2& q);
+
+}  // namespace ishape::test
