@@ -29,10 +29,13 @@ PointSet load_points(const std::string& path, StageTimer& timer) {
   return set;
 }
 
-nlohmann::json base_report(const std::string& input, const PointSet& points,
+nlohmann::json base_report(const std::string& command, const std::string& input,
+                           const std::string& output, const PointSet& points,
                            const StageTimer& timer) {
   nlohmann::json r;
+  r["command"] = command;
   r["input"] = input;
+  r["output"] = output;
   r["dimension"] = points.dim;
   r["input_points"] = points.input_count;
   r["duplicates_merged"] = points.duplicates_merged;
@@ -48,15 +51,6 @@ void write_report(const std::string& path, const nlohmann::json& report) {
   AtomicFile f(path);
   f.write(report.dump(2) + "\n");
   f.commit();
-}
-
-std::string extension_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
 }
 
 }  // namespace ishape::cli

@@ -9,6 +9,7 @@
 
 #include "ishape/core/canonical_points.h"
 #include "ishape/core/errors.h"
+#include "ishape/core/file_extension.h"
 #include "ishape/core/stage_timer.h"
 
 namespace ishape::cli {
@@ -54,13 +55,11 @@ auto with_file(const std::string& path, F&& f) {
 // Reads and canonicalizes `path`; the timer gets stage "read".
 PointSet load_points(const std::string& path, StageTimer& timer);
 
-// The report's common part: input counts and per-stage seconds.
-nlohmann::json base_report(const std::string& input, const PointSet& points,
+// The report's common part: command, files, input counts and per-stage seconds.
+nlohmann::json base_report(const std::string& command, const std::string& input,
+                           const std::string& output, const PointSet& points,
                            const StageTimer& timer);
 void write_report(const std::string& path, const nlohmann::json& report);
-
-// Lower-cased extension of `path` including the dot, or "".
-std::string extension_of(const std::string& path);
 
 // Thrown for a problem in the command's arguments that CLI11 cannot see (e.g. an output extension).
 struct UsageError : std::runtime_error {

@@ -15,7 +15,7 @@ struct Bc0Options {
 };
 
 int run_bc0(const Bc0Options& o) {
-  const std::string ext = extension_of(o.output);
+  const std::string ext = lower_extension(o.output);
   if (ext != ".obj" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (2D BC0: .obj .svg)");
   const ThreadLimit threads(o.common.threads);
@@ -40,9 +40,7 @@ int run_bc0(const Bc0Options& o) {
   }
   timer.stop();
   if (!o.common.report_path.empty()) {
-    nlohmann::json rep = base_report(o.input, points, timer);
-    rep["command"] = "bc0";
-    rep["output"] = o.output;
+    nlohmann::json rep = base_report("bc0", o.input, o.output, points, timer);
     rep["bc0_definition"] = o.bc0;
     rep["delaunay_triangles"] = dt.num_triangles();
     rep["delaunay_edges"] = dt.num_edges();

@@ -16,7 +16,7 @@ struct ReconstructOptions {
 };
 
 int run_reconstruct(const ReconstructOptions& o) {
-  const std::string ext = extension_of(o.output);
+  const std::string ext = lower_extension(o.output);
   if (ext != ".obj" && ext != ".xy" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext +
                      "' (2D results: .obj .xy .svg)");
@@ -46,9 +46,7 @@ int run_reconstruct(const ReconstructOptions& o) {
   timer.stop();
 
   if (!o.common.report_path.empty()) {
-    nlohmann::json rep = base_report(o.input, points, timer);
-    rep["command"] = "reconstruct";
-    rep["output"] = o.output;
+    nlohmann::json rep = base_report("reconstruct", o.input, o.output, points, timer);
     rep["bc0_definition"] = o.bc0;
     rep["delaunay_triangles"] = dt.num_triangles();
     rep["delaunay_edges"] = dt.num_edges();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ishape/core/errors.h"
+#include "ishape/core/file_extension.h"
 
 namespace ishape {
 
@@ -27,15 +28,6 @@ std::string read_whole_file(const std::string& path) {
   std::fclose(f);
   if (bad) throw InputError(std::string("read error: ") + std::strerror(errno));
   return data;
-}
-
-std::string lower_extension(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
 }
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }

@@ -3,31 +3,43 @@
 
 namespace ishape {
 
-LabelState2d::LabelState2d(const FlatDt2& dt, std::span<const EdgeId> walls)
-    : dt_(dt),
-      inside_(dt.num_triangles(), 1),
-      wall_(dt.num_edges(), 0),
-      hull_count_(dt.num_vertices(), 0) {
-  for (EdgeId e : walls) wall_[e] = 1;
+namespace {
+// Triangles reachable from the infinite ones through edges `crossable(t, i)` allows.
+template <class Crossable>
+std::vector<std::uint8_t> flood_from_infinity(const FlatDt2& dt, Crossable crossable) {
+  std::vector<std::uint8_t> reached(dt.num_triangles(), 0);
   std::vector<TriangleId> stack;
   for (TriangleId t = 0; t < dt.num_triangles(); ++t)
     if (dt.is_infinite(t)) {
-      inside_[t] = 0;
+      reached[t] = 1;
       stack.push_back(t);
     }
   while (!stack.empty()) {
     const TriangleId t = stack.back();
     stack.pop_back();
     for (int i = 0; i < 3; ++i) {
-      const EdgeId e = dt.tri_e[t][i];
-      if (e != kNone && wall_[e]) continue;
       const TriangleId u = dt.tri_n[t][i];
-      if (inside_[u]) {
-        inside_[u] = 0;
+      if (!reached[u] && crossable(t, i)) {
+        reached[u] = 1;
         stack.push_back(u);
       }
     }
   }
+  return reached;
+}
+}  // namespace
+
+LabelState2d::LabelState2d(const FlatDt2& dt, std::span<const EdgeId> walls)
+    : dt_(dt),
+      inside_(dt.num_triangles(), 1),
+      wall_(dt.num_edges(), 0),
+      hull_count_(dt.num_vertices(), 0) {
+  for (EdgeId e : walls) wall_[e] = 1;
+  const auto outside = flood_from_infinity(dt, [&](TriangleId t, int i) {
+    const EdgeId e = dt.tri_e[t][i];
+    return e == kNone || !wall_[e];
+  });
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t) inside_[t] = !outside[t];
   for (EdgeId e = 0; e < dt.num_edges(); ++e) {
     const int s = hull_sides(e);
     hull_count_[dt.edge_v[e][0]] += s;
@@ -53,22 +65,8 @@ void LabelState2d::set_inside(TriangleId t, bool inside) {
 }
 
 std::size_t LabelState2d::fill_enclosed_outside() {
-  std::vector<std::uint8_t> reached(dt_.num_triangles(), 0);
-  std::vector<TriangleId> stack;
-  for (TriangleId t = 0; t < dt_.num_triangles(); ++t)
-    if (dt_.is_infinite(t)) {
-      reached[t] = 1;
-      stack.push_back(t);
-    }
-  while (!stack.empty()) {
-    const TriangleId t = stack.back();
-    stack.pop_back();
-    for (TriangleId u : dt_.tri_n[t])
-      if (!inside_[u] && !reached[u]) {
-        reached[u] = 1;
-        stack.push_back(u);
-      }
-  }
+  const auto reached =
+      flood_from_infinity(dt_, [&](TriangleId t, int i) { return !inside_[dt_.tri_n[t][i]]; });
   std::size_t filled = 0;
   for (TriangleId t = 0; t < dt_.num_triangles(); ++t)
     if (!inside_[t] && !reached[t]) {
