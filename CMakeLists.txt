@@ -21,6 +21,7 @@ option(ISHAPE_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
+include(CGAL_TBB_support)  # CGAL::TBB_support: parallel 3D Delaunay (needs TBB found first)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -34,14 +35,25 @@ target_link_libraries(ishape_core PUBLIC TBB::tbb)
 
 add_library(ishape_io
   src/io/read_points.cpp
-  src/io/write_polygon.cpp)
+  src/io/write_polygon.cpp
+  src/io/write_mesh.cpp)
 target_link_libraries(ishape_io PUBLIC ishape_core)
 
 # --- delaunay: the only module that includes CGAL's triangulations -------------------------------
 add_library(ishape_delaunay
-  src/delaunay/flat_dt2.cpp)
-target_link_libraries(ishape_delaunay PUBLIC ishape_core PRIVATE CGAL::CGAL)
+  src/delaunay/flat_dt2.cpp
+  src/delaunay/flat_dt3.cpp)
+target_link_libraries(ishape_delaunay PUBLIC ishape_core PRIVATE CGAL::CGAL CGAL::TBB_support)
 target_precompile_headers(ishape_delaunay PRIVATE src/delaunay/cgal_pch.h)
+
+# --- bc, label: the 3D Minimum Boundary Complex and its classification, flat arrays only ---------
+add_library(ishape_bc
+  src/bc/spanning_triangles.cpp
+  src/bc/local_bc0.cpp
+  src/bc/greedy_bc0.cpp)
+target_link_libraries(ishape_bc PUBLIC ishape_delaunay)
+add_library(ishape_label src/label/classify_bc0.cpp src/label/bc0_3d.cpp)
+target_link_libraries(ishape_label PUBLIC ishape_bc)
 
 # --- recon2d: flat arrays only -------------------------------------------------------------------
 add_library(ishape_recon2d
@@ -59,7 +71,7 @@ add_executable(ishape
   tools/cmd_reconstruct.cpp
   tools/cmd_bc0.cpp
   tools/cli_common.cpp)
-target_link_libraries(ishape PRIVATE ishape_recon2d ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ishape PRIVATE ishape_recon2d ishape_label ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)

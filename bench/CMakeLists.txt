@@ -5,7 +5,7 @@ target_include_directories(ishape_tsp_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 
 if(ISHAPE_BUILD_BENCH)
   add_executable(ishape_bench_2d bench_2d.cpp)
-  target_link_libraries(ishape_bench_2d PRIVATE ishape_recon2d ishape_synth CGAL::CGAL CLI11::CLI11)
+  target_link_libraries(ishape_bench_2d PRIVATE ishape_recon2d ishape_synth CGAL::CGAL CGAL::TBB_support CLI11::CLI11)
   target_precompile_headers(ishape_bench_2d REUSE_FROM ishape_delaunay)
 endif()
 

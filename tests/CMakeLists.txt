@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Test helpers that are independent of the code under test (the polygon checker uses CGAL
 # predicates directly, never the reconstruction's labels).
-add_library(ishape_test_support support/polygon_check.cpp support/test_paths.cpp)
+add_library(ishape_test_support support/polygon_check.cpp support/dt3_check.cpp support/test_paths.cpp)
 target_link_libraries(ishape_test_support PUBLIC ishape_core CGAL::CGAL)
 target_include_directories(ishape_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 get_filename_component(ISHAPE_DEFAULT_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
@@ -18,11 +18,13 @@ add_executable(ishape_tests
   delaunay/flat_dt2_test.cpp
   recon2d/bc0_2d_test.cpp
   recon2d/pipeline_2d_test.cpp
+  bc/bc0_3d_test.cpp
+  label/classify_bc0_test.cpp
   e2e/shared_data_2d_test.cpp
   e2e/ground_truth_2d_test.cpp
   e2e/cli_errors_test.cpp)
 target_link_libraries(ishape_tests PRIVATE
-  ishape_recon2d ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
+  ishape_recon2d ishape_label ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
   GTest::gtest_main)
 add_dependencies(ishape_tests ishape)
 gtest_discover_tests(ishape_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

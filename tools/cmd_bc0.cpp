@@ -1,7 +1,13 @@
 // ishape bc0 IN -o OUT: the Minimum Boundary Complex only (fast visualization).
 #include "cli_common.h"
 #include "commands.h"
+#include <algorithm>
+#include <thread>
+
 #include "ishape/delaunay/flat_dt2.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/io/write_mesh.h"
+#include "ishape/label/bc0_3d.h"
 #include "ishape/io/write_polygon.h"
 #include "ishape/recon2d/bc0_2d.h"
 #include "ishape/recon2d/reconstruct2d.h"
@@ -14,20 +20,14 @@ struct Bc0Options {
   CommonOptions common;
 };
 
-int run_bc0(const Bc0Options& o) {
+int run_bc0_2d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   const std::string ext = lower_extension(o.output);
   if (ext != ".obj" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (2D BC0: .obj .svg)");
-  const ThreadLimit threads(o.common.threads);
-  StageTimer timer(show_progress(o.common));
-  const PointSet points = load_points(o.input, timer);
-  if (points.dim != 2)
-    throw InputError(o.input + ": 3D point set; this version computes 2D BC0 only");
   timer.start("delaunay");
   const FlatDt2 dt = with_file(o.input, [&] { return delaunay_2d(xy_of(points)); });
   timer.start("bc0");
-  const std::vector<EdgeId> bc0 =
-      bc0_2d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local);
+  const std::vector<EdgeId> bc0 = bc0_2d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local);
   timer.start("write");
   std::vector<std::array<VertexId, 2>> edges = vertex_pairs(dt, bc0);
   if (ext == ".obj") {
@@ -53,14 +53,78 @@ int run_bc0(const Bc0Options& o) {
                  o.output.c_str());
   return kOk;
 }
+
+int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
+  const std::string ext = lower_extension(o.output);
+  if (ext != ".ply" && ext != ".off" && ext != ".obj")
+    throw UsageError(o.output + ": unknown output extension '" + ext + "' (3D BC0: .ply .off .obj)");
+  timer.start("delaunay");
+  const FlatDt3 dt = with_file(o.input, [&] {
+    return delaunay_3d(points.points, o.common.threads == 0 ? int(std::thread::hardware_concurrency())
+                                                             : o.common.threads);
+  });
+  const Bc0Result3d r = bc0_3d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local, timer);
+
+  timer.start("write");
+  // Faces in vertex-triple order (ids carry no meaning), each with its deflated flag.
+  std::vector<std::size_t> order(r.triangles.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return dt.tri_v[r.triangles[a]] < dt.tri_v[r.triangles[b]];
+  });
+  MeshOutput mesh;
+  mesh.face_property = "deflated";
+  mesh.vertex_property = "umbrellas";
+  mesh.vertex_values = r.classes.umbrellas;
+  for (std::size_t k : order) {
+    mesh.faces.push_back(dt.tri_v[r.triangles[k]]);
+    mesh.face_values.push_back(r.classes.triangle_deflated[k]);
+  }
+  write_mesh(o.output, points, mesh);
+  timer.stop();
+
+  if (!o.common.report_path.empty()) {
+    nlohmann::json rep = base_report("bc0", o.input, o.output, points, timer);
+    rep["bc0_definition"] = o.bc0;
+    rep["delaunay_cells"] = dt.num_cells();
+    rep["delaunay_triangles"] = dt.num_triangles();
+    rep["delaunay_edges"] = dt.num_edges();
+    rep["spanning_triangles"] = r.spanning.size();
+    rep["bc0_triangles"] = r.triangles.size();
+    rep["outside_cells"] = r.classes.outside_cells;
+    rep["deflated_triangles"] = r.classes.deflated_triangles;
+    rep["deflated_edges"] = r.classes.deflated_edges;
+    rep["deflated_vertices"] = r.classes.deflated_vertices;
+    rep["deflated_components"] = r.classes.deflated_components;
+    rep["closed_components"] = r.classes.closed_components;
+    write_report(o.common.report_path, rep);
+  }
+  if (!o.common.quiet)
+    std::fprintf(stderr,
+                 "ishape: %s: %zu points -> BC0 of %zu triangles (%zu deflated vertices, %zu OC, "
+                 "%zu CC), %.3f s -> %s\n",
+                 o.input.c_str(), points.points.size(), r.triangles.size(),
+                 r.classes.deflated_vertices, r.classes.deflated_components,
+                 r.classes.closed_components, timer.total(), o.output.c_str());
+  return kOk;
+}
+
+int run_bc0(const Bc0Options& o) {
+  const ThreadLimit threads(o.common.threads);
+  StageTimer timer(show_progress(o.common));
+  const PointSet points = load_points(o.input, timer);
+  return points.dim == 2 ? run_bc0_2d(o, points, timer) : run_bc0_3d(o, points, timer);
+}
 }  // namespace
 
 Subcommand add_bc0(CLI::App& app) {
   auto o = std::make_shared<Bc0Options>();
   CLI::App* sub = app.add_subcommand(
-      "bc0", "the Minimum Boundary Complex only (2D): .obj (vertices + 'l' edges) or .svg");
+      "bc0",
+      "the Minimum Boundary Complex only. 2D: .obj (vertices + 'l' edges) or .svg; 3D: .ply "
+      "(binary, per-face 'deflated', per-vertex 'umbrellas'), .off, .obj");
   sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
-  sub->add_option("-o,--output", o->output, "result file (.obj .svg)")->required();
+  sub->add_option("-o,--output", o->output, "result file (2D: .obj .svg; 3D: .ply .off .obj)")->required();
   sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1)")
       ->check(CLI::IsMember({"local", "greedy"}));
   add_common_options(*sub, o->common);

@@ -2,11 +2,10 @@
 #include "ishape/recon2d/bc0_2d.h"
 
 #include <algorithm>
-#include <bit>
-#include <utility>
 #include <cstdint>
 
 #include "ishape/core/parallel.h"
+#include "ishape/core/radix_sort.h"
 #include "ishape/core/union_find.h"
 
 namespace ishape {
@@ -32,31 +31,9 @@ bool clearly_inside_diametral_circle(const Point2& a, const Point2& b, const Poi
   const double dot = ux * vx + uy * vy;
   return dot < -1e-9 * (ux * ux + uy * uy + vx * vx + vy * vy);
 }
-// Sorts by key: an LSD radix sort on the bits of the squared length (non-negative doubles sort
-// like their bit patterns), then runs of equal length put in vertex-pair order.
 void sort_by_key(std::vector<KeyedEdge>& k) {
-  constexpr int kBits = 16;
-  constexpr std::size_t kBuckets = std::size_t(1) << kBits;
-  std::vector<KeyedEdge> tmp(k.size());
-  std::vector<std::uint32_t> count(kBuckets);
-  auto digit = [](const KeyedEdge& x, int shift) {
-    return std::size_t(std::bit_cast<std::uint64_t>(x.len2 + 0.0) >> shift) & (kBuckets - 1);
-  };
-  for (int shift = 0; shift < 64; shift += kBits) {
-    std::fill(count.begin(), count.end(), 0);
-    for (const KeyedEdge& x : k) ++count[digit(x, shift)];
-    if (!k.empty() && count[digit(k[0], shift)] == k.size()) continue;  // one value: skip pass
-    std::uint32_t sum = 0;
-    for (auto& c : count) sum += std::exchange(c, sum);
-    for (const KeyedEdge& x : k) tmp[count[digit(x, shift)]++] = x;
-    k.swap(tmp);
-  }
-  for (std::size_t i = 0; i < k.size();) {
-    std::size_t j = i + 1;
-    while (j < k.size() && k[j].len2 == k[i].len2) ++j;
-    if (j - i > 1) std::sort(k.begin() + i, k.begin() + j);
-    i = j;
-  }
+  sort_by_length_key(k, [](const KeyedEdge& x) { return x.len2; },
+                     [](const KeyedEdge& a, const KeyedEdge& b) { return a.v < b.v; });
 }
 }  // namespace
 

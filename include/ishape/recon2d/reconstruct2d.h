@@ -3,12 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "ishape/core/bc0_kind.h"
 #include "ishape/core/stage_timer.h"
 #include "ishape/delaunay/flat_dt2.h"
 
 namespace ishape {
-
-enum class Bc0Kind { local, greedy };
 
 // The complete 2D method (thesis chapter 4, ALGORITHMS.md §1) on a Delaunay triangulation:
 // BC0 -> manifold hull -> inflating -> sealed pockets filled -> sculpturing.

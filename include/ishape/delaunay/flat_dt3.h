@@ -1,0 +1,68 @@
+// include/ishape/delaunay/flat_dt3.h
+#pragma once
+#include <array>
+#include <span>
+#include <vector>
+
+#include "ishape/core/types.h"
+
+namespace ishape {
+
+using CellId = std::uint32_t;
+
+// The 3D Delaunay triangulation as flat, index-based arrays (DESIGN.md §3), the structure every
+// later 3D stage and the tiles use. Built by CGAL (exact predicates, symbolic perturbation, so it
+// is unique for a point set), then CGAL's structure is freed.
+//
+// Vertices are the canonical point ids 0..n-1; the infinite vertex is n. Cells include the
+// infinite ones, so every finite triangle has exactly two cells. Cell, triangle and edge ids carry
+// no meaning (they follow CGAL's memory order, which differs between parallel runs): every
+// priority and every output order compares vertex tuples.
+struct FlatDt3 {
+  std::vector<Point3> points;
+  std::vector<std::array<VertexId, 4>> cell_v;    // positively oriented when finite
+  std::vector<std::array<CellId, 4>> cell_n;      // across the facet opposite cell_v[c][i]
+  std::vector<std::array<TriangleId, 4>> cell_t;  // finite triangle opposite cell_v[c][i], or kNone
+
+  std::vector<std::array<VertexId, 3>> tri_v;     // finite triangles, vertices ascending
+  std::vector<std::array<CellId, 2>> tri_c;       // the two cells on each triangle
+  std::vector<std::array<EdgeId, 3>> tri_e;       // edges {v0v1, v0v2, v1v2}
+  std::vector<double> tri_len2;                   // λ²: squared longest edge (thesis eq. 3.2)
+
+  std::vector<std::array<VertexId, 2>> edge_v;    // finite edges, ascending
+  std::vector<std::uint32_t> edge_tri_begin;      // CSR: triangles around each edge
+  std::vector<TriangleId> edge_tris;
+
+  std::vector<std::uint32_t> vertex_cell_begin;   // CSR: cells around each finite vertex
+  std::vector<CellId> vertex_cells;
+
+  VertexId num_vertices() const { return VertexId(points.size()); }
+  VertexId infinite_vertex() const { return VertexId(points.size()); }
+  CellId num_cells() const { return CellId(cell_v.size()); }
+  TriangleId num_triangles() const { return TriangleId(tri_v.size()); }
+  EdgeId num_edges() const { return EdgeId(edge_v.size()); }
+  bool is_infinite(CellId c) const {
+    const auto& v = cell_v[c];
+    const VertexId inf = infinite_vertex();
+    return v[0] == inf || v[1] == inf || v[2] == inf || v[3] == inf;
+  }
+  std::span<const TriangleId> triangles_around(EdgeId e) const {
+    return {edge_tris.data() + edge_tri_begin[e], edge_tris.data() + edge_tri_begin[e + 1]};
+  }
+  std::span<const CellId> cells_around(VertexId v) const {
+    return {vertex_cells.data() + vertex_cell_begin[v],
+            vertex_cells.data() + vertex_cell_begin[v + 1]};
+  }
+  // Triangle keys (ALGORITHMS.md §0): λ², then the vertex triple. A strict total order.
+  bool triangle_less(TriangleId a, TriangleId b) const {
+    if (tri_len2[a] != tri_len2[b]) return tri_len2[a] < tri_len2[b];
+    return tri_v[a] < tri_v[b];
+  }
+};
+
+// Delaunay triangulation of canonical 3D points (sorted, distinct). `threads` > 1 uses CGAL's
+// parallel insertion (TBB); the triangulation is the same. Throws InputError when fewer than 4
+// points are given or all are coplanar.
+FlatDt3 delaunay_3d(std::span<const Point3> points, int threads = 1);
+
+}  // namespace ishape

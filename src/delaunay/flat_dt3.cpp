@@ -1,0 +1,213 @@
+// Converts CGAL's Delaunay_triangulation_3 (sequential or parallel) into FlatDt3 and frees it.
+#include "ishape/delaunay/flat_dt3.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "ishape/core/errors.h"
+#include "ishape/core/parallel.h"
+
+namespace ishape {
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexId, Kernel>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellId, Kernel,
+                                                     CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+template <class Concurrency>
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, Concurrency>;
+using SequentialDt = CGAL::Delaunay_triangulation_3<Kernel, Tds<CGAL::Sequential_tag>>;
+using ParallelDt = CGAL::Delaunay_triangulation_3<Kernel, Tds<CGAL::Parallel_tag>>;
+
+double len2(const Point3& a, const Point3& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+template <class Dt>
+void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
+  const VertexId n = VertexId(points.size());
+  if (dt.dimension() < 3)
+    throw InputError(std::string("all ") + std::to_string(n) + " points are " +
+                     (dt.dimension() == 2 ? "coplanar" : "collinear"));
+  if (dt.number_of_vertices() != n)
+    throw std::logic_error("delaunay_3d: triangulation and point set differ");
+  // Vertex ids by binary search: the canonical points are sorted (x, y, z).
+  std::vector<typename Dt::Vertex_handle> vertices;
+  vertices.reserve(n);
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) vertices.push_back(v);
+  parallel_for_range(n, [&](std::size_t i) {
+    const auto& p = vertices[i]->point();
+    const Point3 q{p.x(), p.y(), p.z()};
+    const auto it = std::lower_bound(points.begin(), points.end(), q, [](const Point3& a, const Point3& b) {
+      if (a.x != b.x) return a.x < b.x;
+      if (a.y != b.y) return a.y < b.y;
+      return a.z < b.z;
+    });
+    vertices[i]->info() = VertexId(it - points.begin());
+  });
+  dt.infinite_vertex()->info() = n;
+  CellId next = 0;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = next++;
+  out.cell_v.resize(next);
+  out.cell_n.resize(next);
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    const CellId id = c->info();
+    for (int i = 0; i < 4; ++i) {
+      out.cell_v[id][i] = c->vertex(i)->info();
+      out.cell_n[id][i] = c->neighbor(i)->info();
+    }
+  }
+  dt.clear();
+}
+
+// Triangles, edges and stars from the cells.
+void build_incidences(FlatDt3& out) {
+  const VertexId n = out.num_vertices(), inf = n;
+  const CellId nc = out.num_cells();
+  const auto& P = out.points;
+
+  // Triangles: each finite facet is numbered from the cell with the smaller id.
+  auto numbers = [&](CellId c, int i) {
+    if (out.cell_n[c][i] < c) return false;
+    for (int k = 0; k < 4; ++k)
+      if (k != i && out.cell_v[c][k] == inf) return false;
+    return true;
+  };
+  std::vector<TriangleId> first(std::size_t(nc) + 1, 0);
+  parallel_for_range(nc, [&](std::size_t c) {
+    TriangleId k = 0;
+    for (int i = 0; i < 4; ++i) k += numbers(CellId(c), i);
+    first[c + 1] = k;
+  });
+  for (CellId c = 0; c < nc; ++c) first[c + 1] += first[c];
+  const TriangleId nt = first[nc];
+  out.cell_t.assign(nc, {kNone, kNone, kNone, kNone});
+  out.tri_v.resize(nt);
+  out.tri_c.resize(nt);
+  out.tri_len2.resize(nt);
+  parallel_for_range(nc, [&](std::size_t ci) {
+    const CellId c = CellId(ci);
+    TriangleId t = first[c];
+    for (int i = 0; i < 4; ++i) {
+      if (!numbers(c, i)) continue;
+      std::array<VertexId, 3> v;
+      int m = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != i) v[m++] = out.cell_v[c][k];
+      std::sort(v.begin(), v.end());
+      const CellId d = out.cell_n[c][i];
+      out.tri_v[t] = v;
+      out.tri_c[t] = {c, d};
+      out.tri_len2[t] =
+          std::max({len2(P[v[0]], P[v[1]]), len2(P[v[0]], P[v[2]]), len2(P[v[1]], P[v[2]])});
+      out.cell_t[c][i] = t;
+      for (int k = 0; k < 4; ++k)
+        if (out.cell_n[d][k] == c) out.cell_t[d][k] = t;
+      ++t;
+    }
+  });
+
+  // Edges: the neighbours b > a of each vertex a, from the triangles, sorted per vertex.
+  std::vector<std::uint32_t> nb_begin(std::size_t(n) + 1, 0);
+  for (const auto& v : out.tri_v) {
+    ++nb_begin[v[0] + 1], ++nb_begin[v[0] + 1], ++nb_begin[v[1] + 1];
+  }
+  for (VertexId v = 0; v < n; ++v) nb_begin[v + 1] += nb_begin[v];
+  std::vector<VertexId> nb(nb_begin[n]);
+  {
+    std::vector<std::uint32_t> fill(nb_begin.begin(), nb_begin.end() - 1);
+    for (const auto& v : out.tri_v) {
+      nb[fill[v[0]]++] = v[1];
+      nb[fill[v[0]]++] = v[2];
+      nb[fill[v[1]]++] = v[2];
+    }
+  }
+  std::vector<std::uint32_t> unique_count(std::size_t(n) + 1, 0);
+  parallel_for_range(n, [&](std::size_t a) {
+    auto b = nb.begin() + nb_begin[a], e = nb.begin() + nb_begin[a + 1];
+    std::sort(b, e);
+    unique_count[a + 1] = std::uint32_t(std::unique(b, e) - b);
+  });
+  std::vector<EdgeId> edge_begin(std::size_t(n) + 1, 0);
+  for (VertexId a = 0; a < n; ++a) edge_begin[a + 1] = edge_begin[a] + unique_count[a + 1];
+  out.edge_v.resize(edge_begin[n]);
+  parallel_for_range(n, [&](std::size_t a) {
+    for (std::uint32_t k = 0; k < unique_count[a + 1]; ++k)
+      out.edge_v[edge_begin[a] + k] = {VertexId(a), nb[nb_begin[a] + k]};
+  });
+  auto edge_id = [&](VertexId a, VertexId b) {
+    const auto first_e = out.edge_v.begin() + edge_begin[a];
+    const auto last_e = out.edge_v.begin() + edge_begin[a + 1];
+    return EdgeId(std::lower_bound(first_e, last_e, std::array<VertexId, 2>{a, b}) -
+                  out.edge_v.begin());
+  };
+  out.tri_e.resize(nt);
+  parallel_for_range(nt, [&](std::size_t t) {
+    const auto& v = out.tri_v[t];
+    out.tri_e[t] = {edge_id(v[0], v[1]), edge_id(v[0], v[2]), edge_id(v[1], v[2])};
+  });
+
+  // Triangles around each edge (CSR).
+  const EdgeId ne = out.num_edges();
+  out.edge_tri_begin.assign(std::size_t(ne) + 1, 0);
+  for (const auto& te : out.tri_e)
+    for (EdgeId e : te) ++out.edge_tri_begin[e + 1];
+  for (EdgeId e = 0; e < ne; ++e) out.edge_tri_begin[e + 1] += out.edge_tri_begin[e];
+  out.edge_tris.resize(out.edge_tri_begin[ne]);
+  {
+    std::vector<std::uint32_t> fill(out.edge_tri_begin.begin(), out.edge_tri_begin.end() - 1);
+    for (TriangleId t = 0; t < nt; ++t)
+      for (EdgeId e : out.tri_e[t]) out.edge_tris[fill[e]++] = t;
+  }
+
+  // Cells around each finite vertex (CSR).
+  out.vertex_cell_begin.assign(std::size_t(n) + 1, 0);
+  for (const auto& cv : out.cell_v)
+    for (VertexId v : cv)
+      if (v != inf) ++out.vertex_cell_begin[v + 1];
+  for (VertexId v = 0; v < n; ++v) out.vertex_cell_begin[v + 1] += out.vertex_cell_begin[v];
+  out.vertex_cells.resize(out.vertex_cell_begin[n]);
+  std::vector<std::uint32_t> fill(out.vertex_cell_begin.begin(), out.vertex_cell_begin.end() - 1);
+  for (CellId c = 0; c < nc; ++c)
+    for (VertexId v : out.cell_v[c])
+      if (v != inf) out.vertex_cells[fill[v]++] = c;
+}
+
+std::vector<Kernel::Point_3> cgal_points(std::span<const Point3> points) {
+  std::vector<Kernel::Point_3> p;
+  p.reserve(points.size());
+  for (const Point3& q : points) p.emplace_back(q.x, q.y, q.z);
+  return p;
+}
+}  // namespace
+
+FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
+  if (points.size() < 4)
+    throw InputError("only " + std::to_string(points.size()) + " point(s); at least 4 are needed in 3D");
+  FlatDt3 out;
+  out.points.assign(points.begin(), points.end());
+  std::vector<Kernel::Point_3> input = cgal_points(points);
+  if (threads > 1) {
+    CGAL::Bbox_3 box = CGAL::bbox_3(input.begin(), input.end());
+    ParallelDt::Lock_data_structure locks(box, 50);
+    ParallelDt dt(input.begin(), input.end(), &locks);
+    std::vector<Kernel::Point_3>().swap(input);
+    copy_cells(dt, points, out);
+  } else {
+    SequentialDt dt(input.begin(), input.end());
+    std::vector<Kernel::Point_3>().swap(input);
+    copy_cells(dt, points, out);
+  }
+  build_incidences(out);
+  return out;
+}
+
+}  // namespace ishape
