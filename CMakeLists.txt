@@ -34,6 +34,7 @@ target_include_directories(ishape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(ishape_core PUBLIC TBB::tbb)
 
 add_library(ishape_io
+  src/io/read_mesh.cpp
   src/io/read_points.cpp
   src/io/write_polygon.cpp
   src/io/write_mesh.cpp)

@@ -14,7 +14,7 @@ namespace ishape {
 //                       a lone count on the first line is skipped
 //   .ply                ascii, binary_little_endian or binary_big_endian; element "vertex" with
 //                       properties x, y, [z] of any scalar type; other properties/elements skipped
-//   .off                OFF/COFF/NOFF, the vertices only
+//   .off .obj           the vertices only
 // The set is 2D when the file has two columns or all z are equal.
 //
 // Throws InputError (message without the file name) for: a missing or unreadable file, an unknown

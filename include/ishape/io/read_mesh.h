@@ -1,0 +1,26 @@
+// include/ishape/io/read_mesh.h
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ishape/core/types.h"
+
+namespace ishape {
+
+// What a point or mesh file holds, as read: vertices in file order (duplicates kept) and, when
+// asked for, its faces split into triangles (polygons as fans).
+struct MeshData {
+  std::vector<Point3> vertices;
+  bool has_z = false;                           // false for two-column text files
+  std::vector<std::array<VertexId, 3>> triangles;
+  std::size_t polygons_split = 0;               // faces with more than 3 corners, fanned
+};
+
+// Reads a file by extension: .xy .xyz .pts .txt (text columns), .ply (ascii / binary little or
+// big endian, streamed in large blocks), .off, .obj. With `want_faces`, faces are read too (and
+// required to index existing vertices). Throws InputError without the file name.
+MeshData read_mesh_file(const std::string& path, bool want_faces);
+
+}  // namespace ishape
