@@ -56,6 +56,11 @@ target_link_libraries(ishape_bc PUBLIC ishape_delaunay)
 add_library(ishape_label src/label/classify_bc0.cpp src/label/bc0_3d.cpp)
 target_link_libraries(ishape_label PUBLIC ishape_bc)
 
+# --- mesh: checks of any triangle mesh, sharing nothing with the reconstruction ------------------
+add_library(ishape_mesh src/mesh/mesh_topology.cpp src/mesh/mesh_geometry.cpp)
+target_link_libraries(ishape_mesh PUBLIC ishape_io PRIVATE CGAL::CGAL)
+target_precompile_headers(ishape_mesh PRIVATE src/mesh/cgal_mesh_pch.h)
+
 # --- recon2d: flat arrays only -------------------------------------------------------------------
 add_library(ishape_recon2d
   src/recon2d/bc0_2d.cpp
@@ -71,8 +76,10 @@ add_executable(ishape
   tools/ishape_main.cpp
   tools/cmd_reconstruct.cpp
   tools/cmd_bc0.cpp
+  tools/cmd_inspect.cpp
+  tools/cmd_sample.cpp
   tools/cli_common.cpp)
-target_link_libraries(ishape PRIVATE ishape_recon2d ishape_label ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ishape PRIVATE ishape_recon2d ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)

@@ -11,5 +11,7 @@ struct Subcommand {
 };
 Subcommand add_reconstruct(CLI::App& app);
 Subcommand add_bc0(CLI::App& app);
+Subcommand add_inspect(CLI::App& app);
+Subcommand add_sample(CLI::App& app);
 
 }  // namespace ishape::cli
