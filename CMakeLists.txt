@@ -58,7 +58,7 @@ target_link_libraries(ishape_label PUBLIC ishape_bc)
 
 # --- mesh: checks of any triangle mesh, sharing nothing with the reconstruction ------------------
 add_library(ishape_mesh src/mesh/mesh_topology.cpp src/mesh/mesh_geometry.cpp)
-target_link_libraries(ishape_mesh PUBLIC ishape_io PRIVATE CGAL::CGAL)
+target_link_libraries(ishape_mesh PUBLIC ishape_io PRIVATE ishape_synth CGAL::CGAL)
 target_precompile_headers(ishape_mesh PRIVATE src/mesh/cgal_mesh_pch.h)
 
 # --- recon2d: flat arrays only -------------------------------------------------------------------
@@ -85,8 +85,8 @@ add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)
 
 # --- synthetic curves with known polygons (tests, benchmarks, the default input) -----------------
-add_library(ishape_synth src/synth/curves2d.cpp)
-target_link_libraries(ishape_synth PUBLIC ishape_core)
+add_library(ishape_synth src/synth/curves2d.cpp src/synth/surface_sample.cpp)
+target_link_libraries(ishape_synth PUBLIC ishape_io)
 
 # bench/ always defines the 2-opt baseline library (the tests compare with it); its benchmark
 # programs are built only with ISHAPE_BUILD_BENCH.

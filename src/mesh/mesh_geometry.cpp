@@ -13,6 +13,9 @@
 #include <cmath>
 #include <set>
 
+#include "ishape/core/errors.h"
+#include "ishape/synth/surface_sample.h"
+
 namespace ishape {
 
 namespace {
@@ -68,13 +71,6 @@ bool faces_intersect(const MeshData& m, const std::array<VertexId, 3>& f, const 
   return false;
 }
 
-double uniform(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return double((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-}
-
 // The vertices and `count` area-uniform points on the mesh.
 std::vector<P3> samples_of(const MeshData& m, std::size_t count) {
   std::vector<P3> out;
@@ -83,25 +79,10 @@ std::vector<P3> samples_of(const MeshData& m, std::size_t count) {
     for (VertexId v : f) used[v] = true;
   for (std::size_t v = 0; v < m.vertices.size(); ++v)
     if (used[v]) out.push_back(cgal(m.vertices[v]));
-  std::vector<double> cumulative;
-  double total = 0;
-  for (const auto& f : m.triangles) {
-    total += std::sqrt(K::Triangle_3(cgal(m.vertices[f[0]]), cgal(m.vertices[f[1]]),
-                                     cgal(m.vertices[f[2]])).squared_area());
-    cumulative.push_back(total);
-  }
-  if (total <= 0) return out;
-  std::uint64_t state = 12345;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double u = uniform(state) * total;
-    const std::size_t k = std::min<std::size_t>(
-        m.triangles.size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
-    double r1 = std::sqrt(uniform(state)), r2 = uniform(state);
-    const auto& f = m.triangles[k];
-    const Point3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-    const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
-    out.emplace_back(wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y,
-                     wa * a.z + wb * b.z + wc * c.z);
+  if (count == 0 || m.triangles.empty()) return out;
+  try {
+    for (const Point3& p : synth::sample_surface(m, count, 1, 0, 12345)) out.push_back(cgal(p));
+  } catch (const InputError&) {  // no area: the vertices are all there is
   }
   return out;
 }

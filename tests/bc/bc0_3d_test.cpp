@@ -12,7 +12,9 @@
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/errors.h"
 #include "ishape/core/union_find.h"
+#include "ishape/io/read_mesh.h"
 #include "ishape/synth/curves2d.h"
+#include "ishape/synth/surface_sample.h"
 
 namespace ishape {
 
@@ -80,6 +82,24 @@ TEST(Bc0_3d, SharedMeshesBothDefinitionsAreBoundaryComplexes) {
     std::printf("[ bc0 3d ] %s: %u points, |S| %zu, greedy %zu, local %zu (%.3f)\n",
                 std::filesystem::path(f).filename().c_str(), dt.num_vertices(), s.size(),
                 greedy.size(), local.size(), double(local.size()) / double(greedy.size()));
+  }
+}
+
+TEST(Bc0_3d, PointsSampledFromSharedMeshesGiveBoundaryComplexes) {
+  const auto files = test::shared_3d_meshes();
+  if (files.empty()) GTEST_SKIP() << "../shared/data/3d not found (set ISHAPE_SHARED_DATA)";
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    const MeshData mesh = read_mesh_file(f, true);
+    // Non-uniform (factor 3) and slightly noisy, as scans are.
+    const auto pts = synth::sample_surface(mesh, 3000, 3, 0.0005, 17);
+    const FlatDt3 dt = dt_of(pts);
+    const auto s = spanning_triangles(dt, all_triangles(dt));
+    const auto local = local_bc0(dt, s), greedy = greedy_bc0(dt, s);
+    expect_boundary_complex(dt, local);
+    expect_boundary_complex(dt, greedy);
+    EXPECT_TRUE(std::includes(local.begin(), local.end(), greedy.begin(), greedy.end()));
+    EXPECT_EQ(greedy, greedy_bc0_reference(dt));
   }
 }
 

@@ -70,6 +70,56 @@ TEST(CliErrors, BadInputsEndWithOneLineNamingTheFileAndNoOutput) {
                      "truncated");
 }
 
+TEST(CliErrors, ThreeDimensionalBadInputs) {
+  for (const char* cmd : {"bc0", "reconstruct"}) {
+    SCOPED_TRACE(cmd);
+    // bc0 needs 4 points in 3D; reconstruct does not take 3D input yet.
+    const std::string out = dir() + (std::string(cmd) == "bc0" ? "/o.ply" : "/o.obj");
+    std::filesystem::remove(out);
+    const std::string three = file("three.xyz", "0 0 0\n1 0 0\n0 1 1\n");
+    const Result r = run(std::string(cmd) + " " + three + " -o " + out);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find(three), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  // Four points spanning a plane obliquely: 3D by z, but coplanar.
+  const std::string coplanar = file("coplanar.xyz", "0 0 0\n1 0 1\n0 1 1\n1 1 2\n2 5 7\n");
+  const Result r = run("bc0 " + coplanar + " -o " + dir() + "/c.ply");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("coplanar"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir() + "/c.ply"));
+}
+
+TEST(CliErrors, ThreeDimensionalCommandsWork) {
+  // A small closed mesh: sample it, compute BC0 of the samples, inspect both.
+  const std::string mesh = file("tet.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  const std::string pts = dir() + "/s.ply", pts2 = dir() + "/s2.ply";
+  EXPECT_EQ(run("sample " + mesh + " -n 500 --seed 3 -o " + pts + " -q").code, 0);
+  EXPECT_EQ(run("sample " + mesh + " -n 500 --seed 3 -o " + pts2 + " -q").code, 0);
+  std::ifstream a(pts, std::ios::binary), b(pts2, std::ios::binary);
+  const std::string da((std::istreambuf_iterator<char>(a)), {}), db((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_EQ(da, db);  // same seed, same points
+  const std::string bc = dir() + "/bc.ply";
+  Result r = run("bc0 " + pts + " -o " + bc + " -q --report " + dir() + "/bc.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::ifstream h(bc, std::ios::binary);
+  std::string header;
+  std::getline(h, header, '\0');
+  EXPECT_NE(header.find("property uint umbrellas"), std::string::npos);
+  EXPECT_NE(header.find("property uchar deflated"), std::string::npos);
+  for (const char* ext : {".off", ".obj"}) EXPECT_EQ(run("bc0 " + pts + " -o " + dir() + "/bc" + ext + " -q").code, 0);
+  r = run("inspect " + mesh + " --points " + pts + " --gt " + mesh + " --samples 100");
+  EXPECT_EQ(r.code, 0);
+  const std::string holed = file("holed.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");
+  EXPECT_EQ(run("inspect " + holed + " -q --report " + dir() + "/holed.json").code, 0);
+  std::ifstream rep(dir() + "/holed.json");
+  const std::string json((std::istreambuf_iterator<char>(rep)), {});
+  EXPECT_NE(json.find("\"boundary_edges\": 3"), std::string::npos) << json;
+  EXPECT_EQ(run("inspect " + dir() + "/none.off").code, 1);
+  EXPECT_EQ(run("sample " + mesh + " -o " + dir() + "/x.png").code, 2);
+}
+
 TEST(CliErrors, UsageErrorsExitWithTwo) {
   const std::string in = file("ok.xy", "0 0\n1 0\n0 1\n1 1\n");
   EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.png").code, 2);
