@@ -8,6 +8,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <bit>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -115,58 +117,51 @@ void build_incidences(FlatDt3& out) {
     }
   });
 
-  // Edges: the neighbours b > a of each vertex a, from the triangles, sorted per vertex.
-  std::vector<std::uint32_t> nb_begin(std::size_t(n) + 1, 0);
-  for (const auto& v : out.tri_v) {
-    ++nb_begin[v[0] + 1], ++nb_begin[v[0] + 1], ++nb_begin[v[1] + 1];
-  }
-  for (VertexId v = 0; v < n; ++v) nb_begin[v + 1] += nb_begin[v];
-  std::vector<VertexId> nb(nb_begin[n]);
-  {
-    std::vector<std::uint32_t> fill(nb_begin.begin(), nb_begin.end() - 1);
-    for (const auto& v : out.tri_v) {
-      nb[fill[v[0]]++] = v[1];
-      nb[fill[v[0]]++] = v[2];
-      nb[fill[v[1]]++] = v[2];
-    }
-  }
-  std::vector<std::uint32_t> unique_count(std::size_t(n) + 1, 0);
-  parallel_for_range(n, [&](std::size_t a) {
-    auto b = nb.begin() + nb_begin[a], e = nb.begin() + nb_begin[a + 1];
-    std::sort(b, e);
-    unique_count[a + 1] = std::uint32_t(std::unique(b, e) - b);
-  });
-  std::vector<EdgeId> edge_begin(std::size_t(n) + 1, 0);
-  for (VertexId a = 0; a < n; ++a) edge_begin[a + 1] = edge_begin[a] + unique_count[a + 1];
-  out.edge_v.resize(edge_begin[n]);
-  parallel_for_range(n, [&](std::size_t a) {
-    for (std::uint32_t k = 0; k < unique_count[a + 1]; ++k)
-      out.edge_v[edge_begin[a] + k] = {VertexId(a), nb[nb_begin[a] + k]};
-  });
-  auto edge_id = [&](VertexId a, VertexId b) {
-    const auto first_e = out.edge_v.begin() + edge_begin[a];
-    const auto last_e = out.edge_v.begin() + edge_begin[a + 1];
-    return EdgeId(std::lower_bound(first_e, last_e, std::array<VertexId, 2>{a, b}) -
-                  out.edge_v.begin());
+  // Edges and the triangles around them from one radix sort of (a, b, triangle) incidences by
+  // (a, b): runs of equal pairs are the edges, in (a, b) order, and their triangles.
+  struct Incidence {
+    std::uint64_t pair;  // a << 32 | b
+    TriangleId t;
+    std::uint32_t slot;  // which edge of t: 0 = v0v1, 1 = v0v2, 2 = v1v2
   };
-  out.tri_e.resize(nt);
+  std::vector<Incidence> inc(3 * std::size_t(nt));
   parallel_for_range(nt, [&](std::size_t t) {
     const auto& v = out.tri_v[t];
-    out.tri_e[t] = {edge_id(v[0], v[1]), edge_id(v[0], v[2]), edge_id(v[1], v[2])};
+    inc[3 * t] = {std::uint64_t(v[0]) << 32 | v[1], TriangleId(t), 0};
+    inc[3 * t + 1] = {std::uint64_t(v[0]) << 32 | v[2], TriangleId(t), 1};
+    inc[3 * t + 2] = {std::uint64_t(v[1]) << 32 | v[2], TriangleId(t), 2};
   });
-
-  // Triangles around each edge (CSR).
-  const EdgeId ne = out.num_edges();
-  out.edge_tri_begin.assign(std::size_t(ne) + 1, 0);
-  for (const auto& te : out.tri_e)
-    for (EdgeId e : te) ++out.edge_tri_begin[e + 1];
-  for (EdgeId e = 0; e < ne; ++e) out.edge_tri_begin[e + 1] += out.edge_tri_begin[e];
-  out.edge_tris.resize(out.edge_tri_begin[ne]);
   {
-    std::vector<std::uint32_t> fill(out.edge_tri_begin.begin(), out.edge_tri_begin.end() - 1);
-    for (TriangleId t = 0; t < nt; ++t)
-      for (EdgeId e : out.tri_e[t]) out.edge_tris[fill[e]++] = t;
+    // LSD radix sort on the pair's significant bits only (stable, so triangles stay in id order).
+    const int bits = std::max(1, int(std::bit_width(std::uint64_t(n))));
+    std::vector<Incidence> tmp(inc.size());
+    constexpr int kDigit = 16;
+    std::vector<std::uint32_t> count(std::size_t(1) << kDigit);
+    for (int half = 0; half < 2; ++half)
+      for (int shift = 0; shift < bits; shift += kDigit) {
+        const int s = half * 32 + shift;
+        std::fill(count.begin(), count.end(), 0);
+        for (const Incidence& x : inc) ++count[(x.pair >> s) & 0xffff];
+        std::uint32_t sum = 0;
+        for (auto& c : count) sum += std::exchange(c, sum);
+        for (const Incidence& x : inc) tmp[count[(x.pair >> s) & 0xffff]++] = x;
+        inc.swap(tmp);
+      }
   }
+  out.tri_e.resize(nt);
+  out.edge_tris.resize(inc.size());
+  out.edge_tri_begin.clear();
+  out.edge_v.clear();
+  for (std::size_t i = 0; i < inc.size(); ++i) {
+    if (i == 0 || inc[i].pair != inc[i - 1].pair) {
+      out.edge_tri_begin.push_back(std::uint32_t(i));
+      out.edge_v.push_back({VertexId(inc[i].pair >> 32), VertexId(inc[i].pair & 0xffffffffu)});
+    }
+    const EdgeId e = EdgeId(out.edge_v.size() - 1);
+    out.tri_e[inc[i].t][inc[i].slot] = e;
+    out.edge_tris[i] = inc[i].t;
+  }
+  out.edge_tri_begin.push_back(std::uint32_t(inc.size()));
 
   // Cells around each finite vertex (CSR).
   out.vertex_cell_begin.assign(std::size_t(n) + 1, 0);

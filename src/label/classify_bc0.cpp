@@ -103,6 +103,11 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
     thread_local std::vector<char> counted;
     thread_local std::vector<std::uint32_t> parent;
     thread_local std::vector<std::pair<CellId, int>> sides;
+    // Local index of each star cell, in a per-thread array over all cells (reset after use), so
+    // finding a neighbour's index is O(1).
+    thread_local std::vector<std::int32_t> local;
+    if (local.size() != nc) local.assign(nc, -1);
+    for (std::size_t k = 0; k < star.size(); ++k) local[star[k]] = std::int32_t(k);
     links.clear(), counted.clear(), sides.clear();
     auto crossable = [&](CellId c, int i) {
       const TriangleId t = dt.cell_t[c][i];
@@ -119,10 +124,10 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
         }
         const CellId d = dt.cell_n[c][i];
         if (d < c) continue;  // each facet once
-        const auto it = std::find(star.begin(), star.end(), d);
-        links.emplace_back(int(k), int(it - star.begin()));
+        links.emplace_back(int(k), local[d]);
       }
     }
+    for (CellId c : star) local[c] = -1;
     r.outside_groups[v] = std::uint32_t(count_groups(parent, int(star.size()), links, counted));
     if (sides.empty()) return;
     std::sort(sides.begin(), sides.end());

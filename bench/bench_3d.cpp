@@ -1,0 +1,183 @@
+// ishape_bench_3d: 3D Delaunay and BC0 against CGAL's bare Delaunay_triangulation_3 on the same
+// points in the same run (only ratios mean something on a noisy machine).
+//
+//   ishape_bench_3d [--mesh M.off] [--points N] [--repeat R]
+//
+// Points: N samples of the mesh surface (uniform by area, shuffled). Each configuration runs in
+// its own child process, so its peak memory (VmHWM) is its own:
+//   bare-1 / bare-2   CGAL's Delaunay_triangulation_3, sequential / parallel (2 threads)
+//   bc0-local / bc0-greedy   ishape: flat Delaunay (1 thread), spanning set, closure,
+//                             classification
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <sys/wait.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "ishape/core/canonical_points.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/io/read_mesh.h"
+#include "ishape/label/bc0_3d.h"
+#include "ishape/synth/curves2d.h"
+#include "ishape/synth/surface_sample.h"
+
+namespace {
+using namespace ishape;
+using Clock = std::chrono::steady_clock;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+long peak_rss_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
+  return 0;
+}
+
+struct Measure {
+  std::map<std::string, double> seconds;  // "total" and stages
+  long peak = 0;
+};
+
+// Runs f in a child process; f fills the stage seconds.
+template <class F>
+Measure in_child(F f) {
+  int fd[2];
+  if (pipe(fd) != 0) std::abort();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    std::map<std::string, double> s = f();
+    std::string out = "peak " + std::to_string(peak_rss_bytes()) + "\n";
+    for (const auto& [k, v] : s) out += k + " " + std::to_string(v) + "\n";
+    if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
+  close(fd[0]);
+  waitpid(pid, nullptr, 0);
+  Measure m;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    const std::size_t sp = line.rfind(' ');
+    const std::string key = line.substr(0, sp);
+    if (key == "peak") m.peak = std::stol(line.substr(sp + 1));
+    else m.seconds[key] = std::stod(line.substr(sp + 1));
+  }
+  return m;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ishape_bench_3d: 3D Delaunay + BC0 as ratios to CGAL's bare Delaunay"};
+  std::string mesh_path = ISHAPE_DEFAULT_BENCH_MESH;
+  std::size_t n = 1000000;
+  int repeat = 3;
+  app.add_option("--mesh", mesh_path, "mesh to sample (.off .ply .obj)");
+  app.add_option("--points", n, "points to sample")->check(CLI::Range(1000, 100000000));
+  app.add_option("--repeat", repeat, "repetitions (medians are reported)")->check(CLI::Range(1, 50));
+  CLI11_PARSE(app, argc, argv);
+
+  MeshData mesh;
+  try {
+    mesh = read_mesh_file(mesh_path, true);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ishape_bench_3d: %s: %s\n", mesh_path.c_str(), e.what());
+    return 1;
+  }
+  std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
+  std::uint64_t state = 3;
+  for (std::size_t i = raw.size(); i > 1; --i)
+    std::swap(raw[i - 1], raw[std::size_t(synth::uniform01(state) * double(i))]);
+  const PointSet set = canonicalize(raw, 3);
+  std::printf("points: %zu sampled from %s (%zu distinct), repetitions: %d\n", raw.size(),
+              mesh_path.c_str(), set.points.size(), repeat);
+  std::vector<K::Point_3> cgal_pts;
+  for (const Point3& p : raw) cgal_pts.emplace_back(p.x, p.y, p.z);
+
+  auto bare = [&](int threads) {
+    return in_child([&, threads] {
+      std::map<std::string, double> s;
+      const auto t = Clock::now();
+      if (threads == 1) {
+        CGAL::Delaunay_triangulation_3<K> dt(cgal_pts.begin(), cgal_pts.end());
+        s["total"] = std::chrono::duration<double>(Clock::now() - t).count();
+      } else {
+        using Tds = CGAL::Triangulation_data_structure_3<CGAL::Triangulation_vertex_base_3<K>,
+                                                         CGAL::Delaunay_triangulation_cell_base_3<K>,
+                                                         CGAL::Parallel_tag>;
+        using Pdt = CGAL::Delaunay_triangulation_3<K, Tds>;
+        tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
+        Pdt::Lock_data_structure locks(CGAL::bbox_3(cgal_pts.begin(), cgal_pts.end()), 50);
+        Pdt dt(cgal_pts.begin(), cgal_pts.end(), &locks);
+        s["total"] = std::chrono::duration<double>(Clock::now() - t).count();
+      }
+      return s;
+    });
+  };
+  auto ours = [&](Bc0Kind kind) {
+    return in_child([&, kind] {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+      StageTimer timer;
+      const auto t = Clock::now();
+      timer.start("delaunay");
+      const FlatDt3 dt = delaunay_3d(set.points, 1);
+      const Bc0Result3d r = bc0_3d(dt, kind, timer);
+      std::map<std::string, double> s;
+      s["total"] = std::chrono::duration<double>(Clock::now() - t).count();
+      for (const auto& [k, v] : timer.seconds()) s[k] = v;
+      s["bc0_triangles"] = double(r.triangles.size());
+      return s;
+    });
+  };
+
+  std::map<std::string, std::vector<Measure>> runs;
+  for (int r = 0; r < repeat; ++r) {
+    runs["bare-1"].push_back(bare(1));
+    runs["bare-2"].push_back(bare(2));
+    runs["bc0-local"].push_back(ours(Bc0Kind::local));
+    runs["bc0-greedy"].push_back(ours(Bc0Kind::greedy));
+  }
+  auto med = [&](const std::string& cfg, const std::string& key) {
+    std::vector<double> v;
+    for (const Measure& m : runs[cfg]) v.push_back(m.seconds.at(key));
+    return median(v);
+  };
+  auto peak = [&](const std::string& cfg) {
+    std::vector<double> v;
+    for (const Measure& m : runs[cfg]) v.push_back(double(m.peak));
+    return median(v) / double(raw.size());
+  };
+  const double b1 = med("bare-1", "total"), b2 = med("bare-2", "total");
+  std::printf("CGAL Delaunay_triangulation_3, 1 thread:   %.3f s  (peak %.0f bytes/point)\n", b1, peak("bare-1"));
+  std::printf("CGAL Delaunay_triangulation_3, 2 threads:  %.3f s  (speed-up %.2f, peak %.0f bytes/point)\n",
+              b2, b1 / b2, peak("bare-2"));
+  for (const char* cfg : {"bc0-local", "bc0-greedy"}) {
+    const double d = med(cfg, "delaunay"), bc = med(cfg, "bc0"), cl = med(cfg, "classification");
+    std::printf("%-10s: flat Delaunay %.3f s (%.2f), BC0 %.3f s (%.2f), classification %.3f s (%.2f), "
+                "BC0+classification / bare Delaunay %.2f, %0.f triangles, peak %.0f bytes/point\n",
+                cfg, d, d / b1, bc, bc / b1, cl, cl / b1, (bc + cl) / b1, med(cfg, "bc0_triangles"),
+                peak(cfg));
+  }
+  return 0;
+}
