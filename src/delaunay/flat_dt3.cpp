@@ -8,8 +8,6 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
-#include <bit>
-#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -117,51 +115,56 @@ void build_incidences(FlatDt3& out) {
     }
   });
 
-  // Edges and the triangles around them from one radix sort of (a, b, triangle) incidences by
-  // (a, b): runs of equal pairs are the edges, in (a, b) order, and their triangles.
+  // Edges and the triangles around them from the (a, b, triangle) incidences, bucketed by a
+  // (counting sort), each small bucket ordered by (b, triangle): runs of equal pairs are the
+  // edges, in (a, b) order, with their triangles.
   struct Incidence {
-    std::uint64_t pair;  // a << 32 | b
+    VertexId b;
     TriangleId t;
     std::uint32_t slot;  // which edge of t: 0 = v0v1, 1 = v0v2, 2 = v1v2
   };
-  std::vector<Incidence> inc(3 * std::size_t(nt));
-  parallel_for_range(nt, [&](std::size_t t) {
-    const auto& v = out.tri_v[t];
-    inc[3 * t] = {std::uint64_t(v[0]) << 32 | v[1], TriangleId(t), 0};
-    inc[3 * t + 1] = {std::uint64_t(v[0]) << 32 | v[2], TriangleId(t), 1};
-    inc[3 * t + 2] = {std::uint64_t(v[1]) << 32 | v[2], TriangleId(t), 2};
-  });
+  std::vector<std::uint32_t> bucket(std::size_t(n) + 1, 0);
+  for (const auto& v : out.tri_v) bucket[v[0] + 1] += 2, bucket[v[1] + 1] += 1;
+  for (VertexId v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
+  std::vector<Incidence> inc(bucket[n]);
   {
-    // LSD radix sort on the pair's significant bits only (stable, so triangles stay in id order).
-    const int bits = std::max(1, int(std::bit_width(std::uint64_t(n))));
-    std::vector<Incidence> tmp(inc.size());
-    constexpr int kDigit = 16;
-    std::vector<std::uint32_t> count(std::size_t(1) << kDigit);
-    for (int half = 0; half < 2; ++half)
-      for (int shift = 0; shift < bits; shift += kDigit) {
-        const int s = half * 32 + shift;
-        std::fill(count.begin(), count.end(), 0);
-        for (const Incidence& x : inc) ++count[(x.pair >> s) & 0xffff];
-        std::uint32_t sum = 0;
-        for (auto& c : count) sum += std::exchange(c, sum);
-        for (const Incidence& x : inc) tmp[count[(x.pair >> s) & 0xffff]++] = x;
-        inc.swap(tmp);
-      }
-  }
-  out.tri_e.resize(nt);
-  out.edge_tris.resize(inc.size());
-  out.edge_tri_begin.clear();
-  out.edge_v.clear();
-  for (std::size_t i = 0; i < inc.size(); ++i) {
-    if (i == 0 || inc[i].pair != inc[i - 1].pair) {
-      out.edge_tri_begin.push_back(std::uint32_t(i));
-      out.edge_v.push_back({VertexId(inc[i].pair >> 32), VertexId(inc[i].pair & 0xffffffffu)});
+    std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
+    for (TriangleId t = 0; t < nt; ++t) {
+      const auto& v = out.tri_v[t];
+      inc[fill[v[0]]++] = {v[1], t, 0};
+      inc[fill[v[0]]++] = {v[2], t, 1};
+      inc[fill[v[1]]++] = {v[2], t, 2};
     }
-    const EdgeId e = EdgeId(out.edge_v.size() - 1);
-    out.tri_e[inc[i].t][inc[i].slot] = e;
-    out.edge_tris[i] = inc[i].t;
   }
-  out.edge_tri_begin.push_back(std::uint32_t(inc.size()));
+  std::vector<EdgeId> edges_in(std::size_t(n) + 1, 0);  // distinct b per bucket
+  parallel_for_range(n, [&](std::size_t a) {
+    auto first = inc.begin() + bucket[a], last = inc.begin() + bucket[a + 1];
+    std::sort(first, last, [](const Incidence& x, const Incidence& y) {
+      return x.b != y.b ? x.b < y.b : x.t < y.t;
+    });
+    EdgeId count = 0;
+    for (auto it = first; it != last; ++it) count += it == first || it->b != (it - 1)->b;
+    edges_in[a + 1] = count;
+  });
+  for (VertexId v = 0; v < n; ++v) edges_in[v + 1] += edges_in[v];
+  const EdgeId ne = edges_in[n];
+  out.edge_v.resize(ne);
+  out.edge_tri_begin.resize(std::size_t(ne) + 1);
+  out.edge_tris.resize(inc.size());
+  out.tri_e.resize(nt);
+  parallel_for_range(n, [&](std::size_t a) {
+    EdgeId e = edges_in[a];
+    for (std::uint32_t i = bucket[a]; i < bucket[a + 1]; ++i) {
+      if (i > bucket[a] && inc[i].b != inc[i - 1].b) ++e;
+      if (i == bucket[a] || inc[i].b != inc[i - 1].b) {
+        out.edge_v[e] = {VertexId(a), inc[i].b};
+        out.edge_tri_begin[e] = i;
+      }
+      out.tri_e[inc[i].t][inc[i].slot] = e;
+      out.edge_tris[i] = inc[i].t;
+    }
+  });
+  out.edge_tri_begin[ne] = std::uint32_t(inc.size());
 
   // Cells around each finite vertex (CSR).
   out.vertex_cell_begin.assign(std::size_t(n) + 1, 0);

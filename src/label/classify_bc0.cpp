@@ -1,34 +1,49 @@
+// Classification of a boundary complex in 3D (ALGORITHMS.md §2, §3.3) by linear passes: a flood
+// over cells, one walk around the ring of cells of every BC edge, and union-finds over
+// (cell, corner) and (triangle side, corner) incidences, whose components each belong to one
+// vertex, so counting roots per vertex counts its outside groups and its umbrellas.
 #include "ishape/label/classify_bc0.h"
 
 #include <algorithm>
 
-#include "ishape/core/parallel.h"
 #include "ishape/core/union_find.h"
 
 namespace ishape {
 
 namespace {
-// Number of groups among `nodes` (local indices) joined by `links` (pairs of local indices).
-int count_groups(std::vector<std::uint32_t>& parent, int nodes,
-                 const std::vector<std::pair<int, int>>& links, const std::vector<char>& counted) {
-  parent.resize(nodes);
-  for (int i = 0; i < nodes; ++i) parent[i] = i;
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+// Disjoint sets with only a parent array (4 bytes per element: these sets are large).
+class CompactSets {
+ public:
+  explicit CompactSets(std::size_t n) : parent_(n) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = std::uint32_t(i);
+  }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
     return x;
-  };
-  for (auto [a, b] : links) parent[find(a)] = find(b);
-  int groups = 0;
-  for (int i = 0; i < nodes; ++i) groups += counted[i] && find(i) == std::uint32_t(i);
-  return groups;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+int corner_of(const std::array<VertexId, 4>& cell, VertexId v) {
+  for (int k = 0; k < 4; ++k)
+    if (cell[k] == v) return k;
+  return -1;
 }
 }  // namespace
 
 Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc) {
   Bc0Classification r;
   const CellId nc = dt.num_cells();
-  std::vector<std::uint8_t> is_bc(dt.num_triangles(), 0);
-  for (TriangleId t : bc) is_bc[t] = 1;
+  const VertexId inf = dt.infinite_vertex();
+  std::vector<std::uint32_t> bc_index(dt.num_triangles(), kNone);
+  for (std::size_t k = 0; k < bc.size(); ++k) bc_index[bc[k]] = std::uint32_t(k);
+  auto is_bc = [&](TriangleId t) { return t != kNone && bc_index[t] != kNone; };
 
   // C_ext: flood from the infinite cells across non-BC facets (infinite facets are never BC).
   r.outside.assign(nc, 0);
@@ -39,15 +54,13 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
     const CellId c = stack.back();
     stack.pop_back();
     for (int i = 0; i < 4; ++i) {
-      const TriangleId t = dt.cell_t[c][i];
-      if (t != kNone && is_bc[t]) continue;
+      if (is_bc(dt.cell_t[c][i])) continue;
       const CellId d = dt.cell_n[c][i];
       if (!r.outside[d]) r.outside[d] = 1, stack.push_back(d);
     }
   }
   for (auto o : r.outside) r.outside_cells += o;
 
-  // Deflated triangles.
   r.triangle_deflated.resize(bc.size());
   for (std::size_t k = 0; k < bc.size(); ++k) {
     const auto& c = dt.tri_c[bc[k]];
@@ -55,112 +68,108 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
     r.deflated_triangles += r.triangle_deflated[k];
   }
 
-  // Deflated edges: outside arcs around each BC edge.
-  std::vector<std::uint8_t> is_bc_edge(dt.num_edges(), 0);
-  for (TriangleId t : bc)
-    for (EdgeId e : dt.tri_e[t]) is_bc_edge[e] = 1;
+  // Around every BC edge: order its ring of cells, count the outside arcs between BC facets
+  // (more than one: deflated), and join the two BC sides that bound each arc, at both endpoints
+  // (they are consecutive triangles of one umbrella there). Side nodes: (bc index, side, corner).
+  auto side_node = [&](TriangleId t, CellId c, VertexId v) {
+    const auto& tv = dt.tri_v[t];
+    const int corner = tv[0] == v ? 0 : tv[1] == v ? 1 : 2;
+    const int side = dt.tri_c[t][0] == c ? 0 : 1;
+    return (bc_index[t] * 2 + side) * 3 + corner;
+  };
+  CompactSets fans(bc.size() * 6);
   r.edge_deflated.assign(dt.num_edges(), 0);
-  parallel_for_range(dt.num_edges(), [&](std::size_t e) {
-    if (!is_bc_edge[e]) return;
-    thread_local std::vector<CellId> cells;
-    thread_local std::vector<std::pair<int, int>> links;
-    thread_local std::vector<char> counted;
-    thread_local std::vector<std::uint32_t> parent;
-    cells.clear(), links.clear(), counted.clear();
-    auto local = [&](CellId c) {
-      auto it = std::find(cells.begin(), cells.end(), c);
-      if (it != cells.end()) return int(it - cells.begin());
+  std::vector<TriangleId> facets;  // the ring: facet i lies between cells[i-1] and cells[i]
+  std::vector<CellId> cells;
+  for (EdgeId e = 0; e < dt.num_edges(); ++e) {
+    const auto star = dt.triangles_around(e);
+    bool any_bc = false;
+    for (TriangleId t : star) any_bc |= is_bc(t);
+    if (!any_bc) continue;
+    // Walk the ring: from a facet into one of its cells, out through that cell's other facet
+    // on this edge; between the two infinite cells of a hull edge the facet is infinite (kNone).
+    facets.clear(), cells.clear();
+    TriangleId t = star[0];
+    CellId c = dt.tri_c[t][1];
+    for (;;) {
+      facets.push_back(t);
       cells.push_back(c);
-      counted.push_back(r.outside[c]);
-      return int(cells.size() - 1);
-    };
-    for (TriangleId t : dt.triangles_around(EdgeId(e))) {
-      const int a = local(dt.tri_c[t][0]), b = local(dt.tri_c[t][1]);
-      if (!is_bc[t]) links.emplace_back(a, b);
-    }
-    // The ring around an edge also crosses infinite facets (between infinite cells), which are
-    // not in the edge's triangle list: join infinite cells of the ring to each other.
-    int first_inf = -1;
-    for (int i = 0; i < int(cells.size()); ++i)
-      if (dt.is_infinite(cells[i])) {
-        if (first_inf < 0) first_inf = i;
-        else links.emplace_back(first_inf, i);
+      TriangleId next = kNone;
+      for (TriangleId u : star)
+        if (u != t && (dt.tri_c[u][0] == c || dt.tri_c[u][1] == c)) next = u;
+      if (next == kNone) {  // c is infinite: cross the infinite facet to the other infinite cell
+        CellId other = kNone;
+        for (TriangleId u : star)
+          for (CellId d : dt.tri_c[u])
+            if (d != c && dt.is_infinite(d)) other = d;
+        facets.push_back(kNone);
+        cells.push_back(other);
+        c = other;
+        for (TriangleId u : star)
+          if (dt.tri_c[u][0] == c || dt.tri_c[u][1] == c) next = u;
       }
-    r.edge_deflated[e] = count_groups(parent, int(cells.size()), links, counted) > 1;
-  });
-  for (auto d : r.edge_deflated) r.deflated_edges += d;
+      if (next == star[0]) break;
+      t = next;
+      c = dt.tri_c[t][0] == c ? dt.tri_c[t][1] : dt.tri_c[t][0];
+    }
+    // Start right after a BC facet and walk once around.
+    const std::size_t k = facets.size();
+    std::size_t start = 0;
+    while (!is_bc(facets[start])) ++start;
+    int arcs = 0;
+    const auto [a, b] = dt.edge_v[e];
+    for (std::size_t step = 0; step < k;) {
+      // Segment of cells from after facet (start + step) to the next BC facet.
+      const std::size_t i = (start + step) % k;
+      const TriangleId from = facets[i];
+      const CellId first = cells[i];
+      std::size_t j = step + 1;
+      while (!is_bc(facets[(start + j) % k])) ++j;
+      const TriangleId to = facets[(start + j) % k];
+      const CellId last = cells[(start + j - 1) % k];
+      if (r.outside[first]) {
+        ++arcs;
+        for (VertexId v : {a, b}) fans.unite(side_node(from, first, v), side_node(to, last, v));
+      }
+      step = j;
+    }
+    r.edge_deflated[e] = arcs > 1;
+    r.deflated_edges += arcs > 1;
+  }
 
-  // Per vertex: the outside groups of its star (joined through non-BC facets containing v), and
-  // the umbrellas: the closed fans of BC triangles bounding those groups. A side (c, i) is facet i
-  // of an outside cell c that contains v and is a BC triangle; walking around an edge v-a of it
-  // through outside cells (across non-BC facets) reaches the next side of the same fan.
+  // Outside groups: (outside cell, corner) nodes joined across non-BC facets through that corner.
+  CompactSets groups(std::size_t(nc) * 4);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!r.outside[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      if (is_bc(dt.cell_t[c][i])) continue;
+      const CellId d = dt.cell_n[c][i];
+      if (d < c) continue;
+      for (int k = 0; k < 4; ++k) {
+        const VertexId v = dt.cell_v[c][k];
+        if (k == i || v == inf) continue;
+        groups.unite(c * 4 + k, d * 4 + std::uint32_t(corner_of(dt.cell_v[d], v)));
+      }
+    }
+  }
   r.outside_groups.assign(dt.num_vertices(), 0);
-  r.umbrellas.assign(dt.num_vertices(), 0);
-  parallel_for_range(dt.num_vertices(), [&](std::size_t vi) {
-    const VertexId v = VertexId(vi);
-    const auto star = dt.cells_around(v);
-    thread_local std::vector<std::pair<int, int>> links;
-    thread_local std::vector<char> counted;
-    thread_local std::vector<std::uint32_t> parent;
-    thread_local std::vector<std::pair<CellId, int>> sides;
-    // Local index of each star cell, in a per-thread array over all cells (reset after use), so
-    // finding a neighbour's index is O(1).
-    thread_local std::vector<std::int32_t> local;
-    if (local.size() != nc) local.assign(nc, -1);
-    for (std::size_t k = 0; k < star.size(); ++k) local[star[k]] = std::int32_t(k);
-    links.clear(), counted.clear(), sides.clear();
-    auto crossable = [&](CellId c, int i) {
-      const TriangleId t = dt.cell_t[c][i];
-      return t == kNone || !is_bc[t];
-    };
-    for (CellId c : star) counted.push_back(r.outside[c]);
-    for (std::size_t k = 0; k < star.size(); ++k) {
-      const CellId c = star[k];
-      for (int i = 0; i < 4; ++i) {
-        if (dt.cell_v[c][i] == v) continue;  // the facet opposite v does not contain it
-        if (!crossable(c, i)) {
-          if (r.outside[c]) sides.emplace_back(c, i);
-          continue;
-        }
-        const CellId d = dt.cell_n[c][i];
-        if (d < c) continue;  // each facet once
-        links.emplace_back(int(k), local[d]);
-      }
-    }
-    for (CellId c : star) local[c] = -1;
-    r.outside_groups[v] = std::uint32_t(count_groups(parent, int(star.size()), links, counted));
-    if (sides.empty()) return;
-    std::sort(sides.begin(), sides.end());
-    links.clear();
-    counted.assign(sides.size(), 1);
-    for (std::size_t s = 0; s < sides.size(); ++s) {
-      const auto [c0, i0] = sides[s];
-      for (int ai = 0; ai < 4; ++ai) {  // the two edges v-a of facet i0
-        const VertexId a = dt.cell_v[c0][ai];
-        if (ai == i0 || a == v) continue;
-        // Rotate around edge v-a: leave facet (c, i) through the other facet of c containing v-a.
-        CellId c = c0;
-        int i = i0;
-        for (;;) {
-          int j = -1;
-          for (int k = 0; k < 4; ++k)
-            if (k != i && dt.cell_v[c][k] != v && dt.cell_v[c][k] != a) j = k;
-          if (!crossable(c, j)) {  // the next side of this fan
-            const auto it = std::lower_bound(sides.begin(), sides.end(), std::pair<CellId, int>{c, j});
-            links.emplace_back(int(s), int(it - sides.begin()));
-            break;
-          }
-          const CellId d = dt.cell_n[c][j];
-          // Enter d through the facet it shares with c: opposite the vertex of d not in c.
-          for (int k = 0; k < 4; ++k)
-            if (dt.cell_n[d][k] == c) i = k;
-          c = d;
-        }
-      }
-    }
-    r.umbrellas[v] = std::uint32_t(count_groups(parent, int(sides.size()), links, counted));
-  });
+  for (CellId c = 0; c < nc; ++c)
+    if (r.outside[c])
+      for (int k = 0; k < 4; ++k)
+        if (dt.cell_v[c][k] != inf && groups.find(c * 4 + k) == c * 4 + std::uint32_t(k))
+          ++r.outside_groups[dt.cell_v[c][k]];
   for (auto g : r.outside_groups) r.deflated_vertices += g > 1;
+
+  // Umbrellas: components of outside BC sides per vertex.
+  r.umbrellas.assign(dt.num_vertices(), 0);
+  for (std::size_t q = 0; q < bc.size(); ++q)
+    for (int side = 0; side < 2; ++side) {
+      if (!r.outside[dt.tri_c[bc[q]][side]]) continue;
+      for (int corner = 0; corner < 3; ++corner) {
+        const std::uint32_t node = std::uint32_t((q * 2 + side) * 3 + corner);
+        if (fans.find(node) == node) ++r.umbrellas[dt.tri_v[bc[q]][corner]];
+      }
+    }
 
   // OC: deflated entities connected through shared vertices.
   {
@@ -184,7 +193,7 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   }
   // CC: the other BC triangles, connected through shared edges.
   {
-    UnionFind uf(dt.num_edges());
+    CompactSets uf(dt.num_edges());
     std::vector<std::uint8_t> involved(dt.num_edges(), 0);
     for (std::size_t k = 0; k < bc.size(); ++k)
       if (!r.triangle_deflated[k]) {
