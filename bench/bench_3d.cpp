@@ -6,8 +6,8 @@
 // Points: N samples of the mesh surface (uniform by area, shuffled). Each configuration runs in
 // its own child process, so its peak memory (VmHWM) is its own:
 //   bare-1 / bare-2   CGAL's Delaunay_triangulation_3, sequential / parallel (2 threads)
-//   bc0-local / bc0-greedy   ishape: flat Delaunay (1 thread), spanning set, closure,
-//                             classification
+//   bc0-local / bc0-greedy   ishape: flat Delaunay, spanning set, closure, classification,
+//                             on 1 thread and (suffix -2) on 2 threads
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <sys/wait.h>
@@ -109,9 +109,9 @@ int main(int argc, char** argv) {
   std::uint64_t state = 3;
   for (std::size_t i = raw.size(); i > 1; --i)
     std::swap(raw[i - 1], raw[std::size_t(synth::uniform01(state) * double(i))]);
-  const PointSet set = canonicalize(raw, 3);
-  std::printf("points: %zu sampled from %s (%zu distinct), repetitions: %d\n", raw.size(),
-              mesh_path.c_str(), set.points.size(), repeat);
+  // No TBB in this process before the children fork (a forked TBB has no worker threads):
+  // each child puts the points in canonical order itself.
+  std::printf("points: %zu sampled from %s, repetitions: %d\n", raw.size(), mesh_path.c_str(), repeat);
   std::vector<K::Point_3> cgal_pts;
   for (const Point3& p : raw) cgal_pts.emplace_back(p.x, p.y, p.z);
 
@@ -135,13 +135,15 @@ int main(int argc, char** argv) {
       return s;
     });
   };
-  auto ours = [&](Bc0Kind kind) {
-    return in_child([&, kind] {
-      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+  auto ours = [&](Bc0Kind kind, int threads) {
+    return in_child([&, kind, threads] {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, threads);
       StageTimer timer;
       const auto t = Clock::now();
+      timer.start("canonical");
+      const PointSet set = canonicalize(raw, 3);
       timer.start("delaunay");
-      const FlatDt3 dt = delaunay_3d(set.points, 1);
+      const FlatDt3 dt = delaunay_3d(set.points, threads);
       const Bc0Result3d r = bc0_3d(dt, kind, timer);
       std::map<std::string, double> s;
       s["total"] = std::chrono::duration<double>(Clock::now() - t).count();
@@ -155,8 +157,10 @@ int main(int argc, char** argv) {
   for (int r = 0; r < repeat; ++r) {
     runs["bare-1"].push_back(bare(1));
     runs["bare-2"].push_back(bare(2));
-    runs["bc0-local"].push_back(ours(Bc0Kind::local));
-    runs["bc0-greedy"].push_back(ours(Bc0Kind::greedy));
+    runs["bc0-local"].push_back(ours(Bc0Kind::local, 1));
+    runs["bc0-local-2"].push_back(ours(Bc0Kind::local, 2));
+    runs["bc0-greedy"].push_back(ours(Bc0Kind::greedy, 1));
+    runs["bc0-greedy-2"].push_back(ours(Bc0Kind::greedy, 2));
   }
   auto med = [&](const std::string& cfg, const std::string& key) {
     std::vector<double> v;
@@ -172,12 +176,19 @@ int main(int argc, char** argv) {
   std::printf("CGAL Delaunay_triangulation_3, 1 thread:   %.3f s  (peak %.0f bytes/point)\n", b1, peak("bare-1"));
   std::printf("CGAL Delaunay_triangulation_3, 2 threads:  %.3f s  (speed-up %.2f, peak %.0f bytes/point)\n",
               b2, b1 / b2, peak("bare-2"));
-  for (const char* cfg : {"bc0-local", "bc0-greedy"}) {
+  for (const char* cfg : {"bc0-local", "bc0-local-2", "bc0-greedy", "bc0-greedy-2"}) {
     const double d = med(cfg, "delaunay"), bc = med(cfg, "bc0"), cl = med(cfg, "classification");
-    std::printf("%-10s: flat Delaunay %.3f s (%.2f), BC0 %.3f s (%.2f), classification %.3f s (%.2f), "
+    std::printf("%-12s: flat Delaunay %.3f s (%.2f), BC0 %.3f s (%.2f), classification %.3f s (%.2f), "
                 "BC0+classification / bare Delaunay %.2f, %0.f triangles, peak %.0f bytes/point\n",
                 cfg, d, d / b1, bc, bc / b1, cl, cl / b1, (bc + cl) / b1, med(cfg, "bc0_triangles"),
                 peak(cfg));
+  }
+  for (const char* kind : {"local", "greedy"}) {
+    const std::string one = std::string("bc0-") + kind, two = one + "-2";
+    std::printf("%-6s: 2-thread speed-up: flat Delaunay %.2f, BC0+classification %.2f, whole %.2f\n", kind,
+                med(one, "delaunay") / med(two, "delaunay"),
+                (med(one, "bc0") + med(one, "classification")) / (med(two, "bc0") + med(two, "classification")),
+                med(one, "total") / med(two, "total"));
   }
   return 0;
 }

@@ -68,6 +68,31 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
   dt.clear();
 }
 
+// Puts the cells in the order of their smallest vertex (a counting sort; ties keep CGAL's order).
+// Vertex ids are lexicographic ranks, so every later pass then sweeps the points in x and touches
+// a narrow window of vertex ids at a time, instead of jumping across memory from CGAL's
+// insertion order.
+void sort_cells_by_smallest_vertex(FlatDt3& out) {
+  const VertexId n = out.num_vertices();
+  const CellId nc = out.num_cells();
+  auto smallest = [&](CellId c) {
+    const auto& v = out.cell_v[c];
+    return std::min({v[0], v[1], v[2], v[3]});  // the infinite vertex n is never the smallest
+  };
+  std::vector<CellId> start(std::size_t(n) + 1, 0), rank(nc);
+  for (CellId c = 0; c < nc; ++c) ++start[smallest(c) + 1];
+  for (VertexId v = 0; v < n; ++v) start[v + 1] += start[v];
+  for (CellId c = 0; c < nc; ++c) rank[c] = start[smallest(c)]++;
+  std::vector<std::array<VertexId, 4>> cell_v(nc);
+  std::vector<std::array<CellId, 4>> cell_n(nc);
+  parallel_for_range(nc, [&](std::size_t c) {
+    cell_v[rank[c]] = out.cell_v[c];
+    for (int i = 0; i < 4; ++i) cell_n[rank[c]][i] = rank[out.cell_n[c][i]];
+  });
+  out.cell_v.swap(cell_v);
+  out.cell_n.swap(cell_n);
+}
+
 // Triangles, edges and stars from the cells.
 void build_incidences(FlatDt3& out) {
   const VertexId n = out.num_vertices(), inf = n;
@@ -204,6 +229,7 @@ FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
     std::vector<Kernel::Point_3>().swap(input);
     copy_cells(dt, points, out);
   }
+  sort_cells_by_smallest_vertex(out);
   build_incidences(out);
   return out;
 }
