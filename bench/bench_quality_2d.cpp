@@ -69,9 +69,7 @@ int main(int argc, char** argv) {
       std::vector<VertexId> truth;
       for (const Point2& p : g.points) {
         const auto it = std::lower_bound(set.points.begin(), set.points.end(), Point3{p.x, p.y, 0},
-                                         [](const Point3& a, const Point3& b) {
-                                           return a.x < b.x || (a.x == b.x && a.y < b.y);
-                                         });
+                                         [](const Point3& a, const Point3& b) { return lex_less(a, b); });
         truth.push_back(VertexId(it - set.points.begin()));
       }
       auto t0 = Clock::now();

@@ -40,11 +40,15 @@ nlohmann::json base_report(const std::string& command, const std::string& input,
   r["input_points"] = points.input_count;
   r["duplicates_merged"] = points.duplicates_merged;
   r["points"] = points.points.size();
+  r["seconds"] = seconds_json(timer);
+  return r;
+}
+
+nlohmann::json seconds_json(const StageTimer& timer) {
   nlohmann::json seconds = nlohmann::json::object();
   for (const auto& [stage, s] : timer.seconds()) seconds[stage] = s;
   seconds["total"] = timer.total();
-  r["seconds"] = seconds;
-  return r;
+  return seconds;
 }
 
 void write_report(const std::string& path, const nlohmann::json& report) {

@@ -55,6 +55,9 @@ auto with_file(const std::string& path, F&& f) {
 // Reads and canonicalizes `path`; the timer gets stage "read".
 PointSet load_points(const std::string& path, StageTimer& timer);
 
+// Seconds per stage and their total, as a JSON object.
+nlohmann::json seconds_json(const StageTimer& timer);
+
 // The report's common part: command, files, input counts and per-stage seconds.
 nlohmann::json base_report(const std::string& command, const std::string& input,
                            const std::string& output, const PointSet& points,

@@ -61,9 +61,7 @@ int run_inspect(const InspectOptions& o) {
     r["ground_truth_precision"] = c.precision;
   }
   timer.stop();
-  nlohmann::json seconds = nlohmann::json::object();
-  for (const auto& [stage, s] : timer.seconds()) seconds[stage] = s;
-  r["seconds"] = seconds;
+  r["seconds"] = seconds_json(timer);
   if (!o.common.report_path.empty()) write_report(o.common.report_path, r);
   if (!o.common.quiet) std::printf("%s\n", r.dump(2).c_str());
   return kOk;

@@ -24,10 +24,8 @@ PointSet canonicalize(std::vector<Point3> raw, int dim) {
   for (std::size_t i = 0; i < raw.size(); ++i) recs[i] = {raw[i], i};
   std::vector<Point3>().swap(raw);
   tbb::parallel_sort(recs.begin(), recs.end(), [](const Rec& a, const Rec& b) {
-    if (a.p.x != b.p.x) return a.p.x < b.p.x;
-    if (a.p.y != b.p.y) return a.p.y < b.p.y;
-    if (a.p.z != b.p.z) return a.p.z < b.p.z;
-    return a.index < b.index;
+    if (a.p == b.p) return a.index < b.index;
+    return lex_less(a.p, b.p);
   });
   PointSet set;
   set.dim = dim;

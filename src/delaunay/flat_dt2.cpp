@@ -43,9 +43,7 @@ void flatten(Dt& dt, std::span<const Point2> points, FlatDt2& out) {
     parallel_for_range(n, [&](std::size_t i) {
       const double x = vertices[i]->point().x(), y = vertices[i]->point().y();
       const auto it = std::lower_bound(points.begin(), points.end(), Point2{x, y},
-                                       [](const Point2& a, const Point2& b) {
-                                         return a.x < b.x || (a.x == b.x && a.y < b.y);
-                                       });
+                                       [](const Point2& a, const Point2& b) { return lex_less(a, b); });
       vertices[i]->info() = VertexId(it - points.begin());
     });
     dt.infinite_vertex()->info() = inf;

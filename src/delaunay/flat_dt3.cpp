@@ -46,11 +46,8 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
   parallel_for_range(n, [&](std::size_t i) {
     const auto& p = vertices[i]->point();
     const Point3 q{p.x(), p.y(), p.z()};
-    const auto it = std::lower_bound(points.begin(), points.end(), q, [](const Point3& a, const Point3& b) {
-      if (a.x != b.x) return a.x < b.x;
-      if (a.y != b.y) return a.y < b.y;
-      return a.z < b.z;
-    });
+    const auto it = std::lower_bound(points.begin(), points.end(), q,
+                                     [](const Point3& a, const Point3& b) { return lex_less(a, b); });
     vertices[i]->info() = VertexId(it - points.begin());
   });
   dt.infinite_vertex()->info() = n;

@@ -107,22 +107,14 @@ std::set<std::array<Point3, 3>, bool (*)(const std::array<Point3, 3>&, const std
 make_set() {
   return std::set<std::array<Point3, 3>, bool (*)(const std::array<Point3, 3>&, const std::array<Point3, 3>&)>(
       [](const std::array<Point3, 3>& a, const std::array<Point3, 3>& b) {
-        for (int i = 0; i < 3; ++i) {
-          if (a[i].x != b[i].x) return a[i].x < b[i].x;
-          if (a[i].y != b[i].y) return a[i].y < b[i].y;
-          if (a[i].z != b[i].z) return a[i].z < b[i].z;
-        }
-        return false;
+        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                            [](const Point3& p, const Point3& q) { return lex_less(p, q); });
       });
 }
 
 std::array<Point3, 3> sorted_corners(const MeshData& m, const std::array<VertexId, 3>& f) {
   std::array<Point3, 3> c = {m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]};
-  std::sort(c.begin(), c.end(), [](const Point3& a, const Point3& b) {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
-  });
+  std::sort(c.begin(), c.end(), [](const Point3& a, const Point3& b) { return lex_less(a, b); });
   return c;
 }
 }  // namespace
@@ -144,11 +136,7 @@ std::size_t self_intersecting_pairs(const MeshData& m) {
 }
 
 std::vector<std::size_t> uninterpolated_points(const MeshData& mesh, std::span<const Point3> points) {
-  auto less = [](const Point3& a, const Point3& b) {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    return a.z < b.z;
-  };
+  const auto less = [](const Point3& a, const Point3& b) { return lex_less(a, b); };
   std::vector<Point3> used;
   for (const auto& f : mesh.triangles)
     for (VertexId v : f) used.push_back(mesh.vertices[v]);

@@ -32,9 +32,8 @@ inline std::vector<VertexId> canonical_ids(const PointSet& set, const std::vecto
   std::vector<VertexId> ids;
   for (const Point2& p : raw) {
     const Point3 q{p.x, p.y, 0};
-    auto it = std::lower_bound(set.points.begin(), set.points.end(), q, [](const Point3& a, const Point3& b) {
-      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-    });
+    auto it = std::lower_bound(set.points.begin(), set.points.end(), q,
+                               [](const Point3& a, const Point3& b) { return lex_less(a, b); });
     ids.push_back(VertexId(it - set.points.begin()));
   }
   return ids;

@@ -17,11 +17,8 @@ class SimplexSetHash {
  public:
   template <std::size_t K>
   void add(std::array<Point3, K> vertices) {
-    std::sort(vertices.begin(), vertices.end(), [](const Point3& a, const Point3& b) {
-      if (a.x != b.x) return a.x < b.x;
-      if (a.y != b.y) return a.y < b.y;
-      return a.z < b.z;
-    });
+    std::sort(vertices.begin(), vertices.end(),
+              [](const Point3& a, const Point3& b) { return lex_less(a, b); });
     std::uint64_t h = 0x243f6a8885a308d3ull ^ K;
     for (const Point3& p : vertices)
       for (double c : {p.x, p.y, p.z}) h = mix(h ^ std::bit_cast<std::uint64_t>(c + 0.0));
