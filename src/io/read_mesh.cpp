@@ -23,7 +23,13 @@ class BlockReader {
  public:
   explicit BlockReader(const std::string& path) : file_(std::fopen(path.c_str(), "rb"), &std::fclose) {
     if (!file_) throw InputError(std::string("cannot open: ") + std::strerror(errno));
-    buf_.resize(kBlock);
+    // Blocks of 4 MiB, or the whole file when smaller (a small file then costs no big buffer).
+    if (std::fseek(file_.get(), 0, SEEK_END) == 0) {
+      const long size = std::ftell(file_.get());
+      if (size >= 0) block_ = std::min<std::size_t>(kBlock, std::size_t(size) + 1);
+      std::rewind(file_.get());
+    }
+    buf_.resize(block_);
   }
 
   // The next line without its end-of-line characters; false at the end of the file.
@@ -51,7 +57,7 @@ class BlockReader {
     }
   }
 
-  // Pointer to the next n bytes (n <= block size), or nullptr if the file ends first.
+  // Pointer to the next n bytes, or nullptr if the file ends first.
   const unsigned char* take(std::size_t n) {
     while (end_ - pos_ < n) {
       if (eof_) return nullptr;
@@ -67,7 +73,7 @@ class BlockReader {
   static constexpr std::size_t kBlock = std::size_t(4) << 20;
   void fill() {  // keep the unread tail, then read more behind it
     const std::size_t rest = end_ - pos_;
-    if (rest + kBlock > buf_.size()) buf_.resize(rest + kBlock);
+    if (rest + block_ > buf_.size()) buf_.resize(rest + block_);
     std::memmove(buf_.data(), buf_.data() + pos_, rest);
     pos_ = 0;
     end_ = rest;
@@ -80,6 +86,7 @@ class BlockReader {
   }
 
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+  std::size_t block_ = kBlock;
   std::string buf_;
   std::size_t pos_ = 0, end_ = 0, line_no_ = 0;
   bool eof_ = false;

@@ -132,3 +132,30 @@ TEST(ReadPoints, BadInputsGiveClearErrors) {
 }
 
 }  // namespace ishape
+
+#include "ishape/io/write_mesh.h"
+
+namespace ishape {
+
+TEST(ReadPoints, LargeFilesStreamAcrossBlockBoundaries) {
+  // 250 000 points: 6 MB of binary PLY (24-byte records straddle the 4 MiB blocks) and about as
+  // much text; both must read back exactly.
+  std::vector<Point3> pts;
+  std::uint64_t s = 99;
+  auto u = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 250000; ++i) pts.push_back({u(), u(), u() * 1e-3});
+  const std::string dir = test::temp_dir("large_files");
+  for (const char* name : {"/big.ply", "/big.xyz"}) {
+    SCOPED_TRACE(name);
+    write_points(dir + name, pts);
+    const PointSet set = read_points(dir + name);
+    const PointSet expected = canonicalize(pts, 3);
+    ASSERT_EQ(set.points.size(), expected.points.size());
+    EXPECT_TRUE(set.points == expected.points);
+  }
+}
+
+}  // namespace ishape
