@@ -19,6 +19,7 @@
 #include <numbers>
 
 #include "ishape/core/canonical_points.h"
+#include "ishape/core/huge_pages.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/recon2d/reconstruct2d.h"
 #include "ishape/synth/curves2d.h"
@@ -35,6 +36,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ishape::restart_with_huge_pages(argv);  // the same memory setting as the ishape tool
   using namespace ishape;
   CLI::App app{"ishape_bench_2d: 2D pipeline time as a ratio to CGAL's bare Delaunay"};
   std::size_t n = 1000000;

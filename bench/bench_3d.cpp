@@ -23,6 +23,7 @@
 #include <string>
 
 #include "ishape/core/canonical_points.h"
+#include "ishape/core/huge_pages.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/io/read_mesh.h"
 #include "ishape/label/bc0_3d.h"
@@ -89,6 +90,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ishape::restart_with_huge_pages(argv);  // the same memory setting as the ishape tool
   CLI::App app{"ishape_bench_3d: 3D Delaunay + BC0 as ratios to CGAL's bare Delaunay"};
   std::string mesh_path = ISHAPE_DEFAULT_BENCH_MESH;
   std::size_t n = 1000000;

@@ -6,8 +6,10 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "ishape/core/errors.h"
+#include "ishape/core/huge_pages.h"
 
 int main(int argc, char** argv) {
+  ishape::restart_with_huge_pages(argv);
   using namespace ishape::cli;
   CLI::App app{"ishape: the intrinsic shape of a point cloud - a closed, manifold boundary "
                "through the points, with no parameters to tune"};
