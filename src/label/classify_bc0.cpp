@@ -137,29 +137,6 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
     r.deflated_edges += arcs > 1;
   }
 
-  // Outside groups: (outside cell, corner) nodes joined across non-BC facets through that corner.
-  CompactSets groups(std::size_t(nc) * 4);
-  for (CellId c = 0; c < nc; ++c) {
-    if (!r.outside[c]) continue;
-    for (int i = 0; i < 4; ++i) {
-      if (is_bc(dt.cell_t[c][i])) continue;
-      const CellId d = dt.cell_n[c][i];
-      if (d < c) continue;
-      for (int k = 0; k < 4; ++k) {
-        const VertexId v = dt.cell_v[c][k];
-        if (k == i || v == inf) continue;
-        groups.unite(c * 4 + k, d * 4 + std::uint32_t(corner_of(dt.cell_v[d], v)));
-      }
-    }
-  }
-  r.outside_groups.assign(dt.num_vertices(), 0);
-  for (CellId c = 0; c < nc; ++c)
-    if (r.outside[c])
-      for (int k = 0; k < 4; ++k)
-        if (dt.cell_v[c][k] != inf && groups.find(c * 4 + k) == c * 4 + std::uint32_t(k))
-          ++r.outside_groups[dt.cell_v[c][k]];
-  for (auto g : r.outside_groups) r.deflated_vertices += g > 1;
-
   // Umbrellas: components of outside BC sides per vertex.
   r.umbrellas.assign(dt.num_vertices(), 0);
   for (std::size_t q = 0; q < bc.size(); ++q)
@@ -170,6 +147,35 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
         if (fans.find(node) == node) ++r.umbrellas[dt.tri_v[bc[q]][corner]];
       }
     }
+
+  // Outside groups: (outside cell, corner) nodes joined across non-BC facets through that corner.
+  // Around a vertex every outside group is bounded by at least one umbrella and each umbrella
+  // bounds one group, so groups <= umbrellas: only corners of vertices with two or more umbrellas
+  // need joining; the others have as many groups as umbrellas (0 or 1).
+  auto may_split = [&](VertexId v) { return v != inf && r.umbrellas[v] >= 2; };
+  CompactSets groups(std::size_t(nc) * 4);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!r.outside[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      if (is_bc(dt.cell_t[c][i])) continue;
+      const CellId d = dt.cell_n[c][i];
+      if (d < c) continue;
+      for (int k = 0; k < 4; ++k) {
+        const VertexId v = dt.cell_v[c][k];
+        if (k == i || !may_split(v)) continue;
+        groups.unite(c * 4 + k, d * 4 + std::uint32_t(corner_of(dt.cell_v[d], v)));
+      }
+    }
+  }
+  r.outside_groups.assign(dt.num_vertices(), 0);
+  for (VertexId v = 0; v < dt.num_vertices(); ++v)
+    if (!may_split(v)) r.outside_groups[v] = r.umbrellas[v];
+  for (CellId c = 0; c < nc; ++c)
+    if (r.outside[c])
+      for (int k = 0; k < 4; ++k)
+        if (may_split(dt.cell_v[c][k]) && groups.find(c * 4 + k) == c * 4 + std::uint32_t(k))
+          ++r.outside_groups[dt.cell_v[c][k]];
+  for (auto g : r.outside_groups) r.deflated_vertices += g > 1;
 
   // OC: deflated entities connected through shared vertices.
   {

@@ -27,8 +27,11 @@ double inflate_delta(const LabelState2d& s, TriangleId t) {
 std::size_t inflate_2d(LabelState2d& s) {
   const FlatDt2& dt = s.dt();
   detail::CandidateQueue queue(dt);
-  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
-    if (is_candidate(s, t)) queue.update(t, true, inflate_delta(s, t));
+  // Candidates touch a non-manifold vertex: start from those vertices' stars, not all triangles.
+  for (VertexId v = 0; v < dt.num_vertices(); ++v)
+    if (s.umbrellas(v) > 1)
+      for (TriangleId t : dt.triangles_around(v))
+        if (is_candidate(s, t)) queue.update(t, true, inflate_delta(s, t));
   std::size_t added = 0;
   TriangleId t;
   while (queue.pop(t)) {

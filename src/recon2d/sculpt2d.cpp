@@ -25,8 +25,12 @@ std::size_t sculpt_2d(LabelState2d& s) {
   const FlatDt2& dt = s.dt();
   detail::CandidateQueue queue(dt);
   double delta = 0;
-  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
-    if (sculpt_candidate(s, t, delta)) queue.update(t, true, delta);
+  // Candidates have an interior vertex opposite their boundary edge: start from the stars of the
+  // interior vertices, not all triangles.
+  for (VertexId v = 0; v < dt.num_vertices(); ++v)
+    if (s.umbrellas(v) == 0)
+      for (TriangleId t : dt.triangles_around(v))
+        if (sculpt_candidate(s, t, delta)) queue.update(t, true, delta);
   std::size_t removed = 0;
   TriangleId t;
   while (queue.pop(t)) {
