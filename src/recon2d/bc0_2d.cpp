@@ -100,20 +100,29 @@ std::vector<EdgeId> bc0_local_2d(const FlatDt2& dt) {
   const VertexId n = dt.num_vertices();
   std::vector<std::uint8_t> in_bc(dt.num_edges(), 0);
   for (EdgeId e : emst_2d(dt)) in_bc[e] = 1;
-  // The two smallest-key edges at each vertex, by one streaming pass over the edges.
-  std::vector<std::array<EdgeId, 2>> best(n, {kNone, kNone});
-  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+  // The two smallest-key edges at each vertex, by one streaming pass over the edges; the keys
+  // ride along so comparisons do not reach back into the edge arrays.
+  struct Best {
+    double len2[2];
+    EdgeId e[2] = {kNone, kNone};
+  };
+  std::vector<Best> best(n);
+  for (EdgeId e = 0; e < dt.num_edges(); ++e) {
+    const double k = dt.edge_len2[e];
     for (VertexId v : dt.edge_v[e]) {
-      auto& b = best[v];
-      if (b[1] != kNone && !dt.edge_less(e, b[1])) continue;
-      if (b[0] == kNone || dt.edge_less(e, b[0])) {
-        b[1] = b[0];
-        b[0] = e;
-      } else {
-        b[1] = e;
+      Best& b = best[v];
+      auto before = [&](int i) {
+        return b.e[i] == kNone || k < b.len2[i] || (k == b.len2[i] && dt.edge_v[e] < dt.edge_v[b.e[i]]);
+      };
+      if (before(0)) {
+        b.e[1] = b.e[0], b.len2[1] = b.len2[0];
+        b.e[0] = e, b.len2[0] = k;
+      } else if (before(1)) {
+        b.e[1] = e, b.len2[1] = k;
       }
     }
-  for (const auto& b : best) in_bc[b[0]] = in_bc[b[1]] = 1;
+  }
+  for (const Best& b : best) in_bc[b.e[0]] = in_bc[b.e[1]] = 1;
   std::vector<EdgeId> bc;
   bc.reserve(2 * std::size_t(n));
   for (EdgeId e = 0; e < dt.num_edges(); ++e)
