@@ -42,8 +42,15 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   const CellId nc = dt.num_cells();
   const VertexId inf = dt.infinite_vertex();
   std::vector<std::uint32_t> bc_index(dt.num_triangles(), kNone);
-  for (std::size_t k = 0; k < bc.size(); ++k) bc_index[bc[k]] = std::uint32_t(k);
-  auto is_bc = [&](TriangleId t) { return t != kNone && bc_index[t] != kNone; };
+  std::vector<std::uint8_t> bc_tri(dt.num_triangles(), 0);  // compact, for the hot lookups
+  for (std::size_t k = 0; k < bc.size(); ++k) bc_index[bc[k]] = std::uint32_t(k), bc_tri[bc[k]] = 1;
+  auto is_bc = [&](TriangleId t) { return t != kNone && bc_tri[t]; };
+  // Which facets of each cell are walls: one byte per cell, read in cell order by the passes below.
+  std::vector<std::uint8_t> walls(nc, 0);
+  for (TriangleId t : bc)
+    for (CellId c : dt.tri_c[t])
+      for (int i = 0; i < 4; ++i)
+        if (dt.cell_t[c][i] == t) walls[c] |= std::uint8_t(1u << i);
 
   // C_ext: flood from the infinite cells across non-BC facets (infinite facets are never BC).
   r.outside.assign(nc, 0);
@@ -54,7 +61,7 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
     const CellId c = stack.back();
     stack.pop_back();
     for (int i = 0; i < 4; ++i) {
-      if (is_bc(dt.cell_t[c][i])) continue;
+      if (walls[c] >> i & 1) continue;
       const CellId d = dt.cell_n[c][i];
       if (!r.outside[d]) r.outside[d] = 1, stack.push_back(d);
     }
@@ -157,7 +164,7 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   for (CellId c = 0; c < nc; ++c) {
     if (!r.outside[c]) continue;
     for (int i = 0; i < 4; ++i) {
-      if (is_bc(dt.cell_t[c][i])) continue;
+      if (walls[c] >> i & 1) continue;
       const CellId d = dt.cell_n[c][i];
       if (d < c) continue;
       for (int k = 0; k < 4; ++k) {
