@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -118,6 +119,46 @@ TEST(CliErrors, ThreeDimensionalCommandsWork) {
   EXPECT_NE(json.find("\"boundary_edges\": 3"), std::string::npos) << json;
   EXPECT_EQ(run("inspect " + dir() + "/none.off").code, 1);
   EXPECT_EQ(run("sample " + mesh + " -o " + dir() + "/x.png").code, 2);
+}
+
+TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
+  // The same points in two orders, run on 1 and 2 threads: byte-identical files (contract 2).
+  std::string a, b;
+  std::vector<std::string> lines3;
+  std::uint64_t s = 7;
+  auto u = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 2000; ++i) {
+    const double t = 6.283185307179586 * u(), z = 2 * u() - 1, r = std::sqrt(1 - z * z);
+    lines3.push_back(std::to_string(r * std::cos(t)) + " " + std::to_string(r * std::sin(t)) + " " +
+                     std::to_string(z) + "\n");
+  }
+  for (const auto& l : lines3) a += l;
+  for (auto it = lines3.rbegin(); it != lines3.rend(); ++it) b += *it;
+  const std::string fa = file("order_a.xyz", a), fb = file("order_b.xyz", b);
+  const std::string pa = dir() + "/a.ply", pb = dir() + "/b.ply";
+  EXPECT_EQ(run("bc0 " + fa + " -o " + pa + " -q --threads 1").code, 0);
+  EXPECT_EQ(run("bc0 " + fb + " -o " + pb + " -q --threads 2").code, 0);
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  EXPECT_EQ(slurp(pa), slurp(pb));
+  // 2D: a shuffled copy of a curve sample gives the same polygon file.
+  std::string c2, d2;
+  std::vector<std::string> lines2;
+  for (int i = 0; i < 500; ++i) {
+    const double t = 6.283185307179586 * i / 500, r = 1 + 0.3 * std::cos(3 * t);
+    lines2.push_back(std::to_string(r * std::cos(t)) + " " + std::to_string(r * std::sin(t)) + "\n");
+  }
+  for (const auto& l : lines2) c2 += l;
+  for (std::size_t i = 0; i < lines2.size(); ++i) d2 += lines2[(i * 7919) % lines2.size()];
+  const std::string fc = file("curve_c.xy", c2), fd = file("curve_d.xy", d2);
+  EXPECT_EQ(run("reconstruct " + fc + " -o " + dir() + "/c.obj -q --threads 1").code, 0);
+  EXPECT_EQ(run("reconstruct " + fd + " -o " + dir() + "/d.obj -q --threads 2").code, 0);
+  EXPECT_EQ(slurp(dir() + "/c.obj"), slurp(dir() + "/d.obj"));
 }
 
 TEST(CliErrors, UsageErrorsExitWithTwo) {
