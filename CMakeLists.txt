@@ -13,7 +13,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Determinism (DESIGN.md contract 2): every machine computes the same keys and priorities, so no
-# fused multiply-add contraction, no fast-math and no -march=native anywhere.
+# fused multiply-add contraction, no fast-math and no machine-specific tuning anywhere.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 
 option(ISHAPE_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -18,22 +18,16 @@
 #include <map>
 #include <numbers>
 
+#include "bench_util.h"
 #include "ishape/core/canonical_points.h"
 #include "ishape/core/huge_pages.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/recon2d/reconstruct2d.h"
 #include "ishape/synth/curves2d.h"
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+using ishape::bench::Clock;
+using ishape::bench::median;
+using ishape::bench::seconds_since;
 
 int main(int argc, char** argv) {
   ishape::restart_with_huge_pages(argv);  // the same memory setting as the ishape tool

@@ -22,6 +22,7 @@
 #include <map>
 #include <string>
 
+#include "bench_util.h"
 #include "ishape/core/canonical_points.h"
 #include "ishape/core/huge_pages.h"
 #include "ishape/delaunay/flat_dt3.h"
@@ -32,7 +33,8 @@
 
 namespace {
 using namespace ishape;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::median;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 long peak_rss_bytes() {
@@ -83,10 +85,6 @@ Measure in_child(F f) {
   return m;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 }  // namespace
 
 int main(int argc, char** argv) {
