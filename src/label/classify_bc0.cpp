@@ -5,6 +5,7 @@
 #include "ishape/label/classify_bc0.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "ishape/core/union_find.h"
 
@@ -160,17 +161,29 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   // bounds one group, so groups <= umbrellas: only corners of vertices with two or more umbrellas
   // need joining; the others have as many groups as umbrellas (0 or 1).
   auto may_split = [&](VertexId v) { return v != inf && r.umbrellas[v] >= 2; };
-  CompactSets groups(std::size_t(nc) * 4);
+  // Nodes only for (outside cell, corner at such a vertex): a 4-bit mask per cell and a prefix
+  // sum give each its index.
+  std::vector<std::uint8_t> split(nc, 0);
+  std::vector<std::uint32_t> node_base(std::size_t(nc) + 1, 0);
   for (CellId c = 0; c < nc; ++c) {
-    if (!r.outside[c]) continue;
+    if (r.outside[c])
+      for (int k = 0; k < 4; ++k)
+        if (may_split(dt.cell_v[c][k])) split[c] |= std::uint8_t(1u << k);
+    node_base[c + 1] = node_base[c] + std::uint32_t(std::popcount(unsigned(split[c])));
+  }
+  auto node = [&](CellId c, int k) {
+    return node_base[c] + std::uint32_t(std::popcount(unsigned(split[c]) & ((1u << k) - 1)));
+  };
+  CompactSets groups(node_base[nc]);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!split[c]) continue;
     for (int i = 0; i < 4; ++i) {
       if (walls[c] >> i & 1) continue;
       const CellId d = dt.cell_n[c][i];
       if (d < c) continue;
       for (int k = 0; k < 4; ++k) {
-        const VertexId v = dt.cell_v[c][k];
-        if (k == i || !may_split(v)) continue;
-        groups.unite(c * 4 + k, d * 4 + std::uint32_t(corner_of(dt.cell_v[d], v)));
+        if (k == i || !(split[c] >> k & 1)) continue;
+        groups.unite(node(c, k), node(d, corner_of(dt.cell_v[d], dt.cell_v[c][k])));
       }
     }
   }
@@ -178,10 +191,8 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   for (VertexId v = 0; v < dt.num_vertices(); ++v)
     if (!may_split(v)) r.outside_groups[v] = r.umbrellas[v];
   for (CellId c = 0; c < nc; ++c)
-    if (r.outside[c])
-      for (int k = 0; k < 4; ++k)
-        if (may_split(dt.cell_v[c][k]) && groups.find(c * 4 + k) == c * 4 + std::uint32_t(k))
-          ++r.outside_groups[dt.cell_v[c][k]];
+    for (int k = 0; k < 4; ++k)
+      if ((split[c] >> k & 1) && groups.find(node(c, k)) == node(c, k)) ++r.outside_groups[dt.cell_v[c][k]];
   for (auto g : r.outside_groups) r.deflated_vertices += g > 1;
 
   // OC: deflated entities connected through shared vertices.
