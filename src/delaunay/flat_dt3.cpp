@@ -65,21 +65,31 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
   dt.clear();
 }
 
-// Puts the cells in the order of their smallest vertex (a counting sort; ties keep CGAL's order).
-// Vertex ids are lexicographic ranks, so every later pass then sweeps the points in x and touches
-// a narrow window of vertex ids at a time, instead of jumping across memory from CGAL's
-// insertion order.
-void sort_cells_by_smallest_vertex(FlatDt3& out) {
+// Puts the cells in canonical order: by their sorted vertex tuple (the infinite vertex n sorts
+// last). A counting sort by the smallest vertex, then each small bucket by the whole tuple. Cell
+// ids then depend on the point set alone, not on CGAL's memory order or the thread count, so
+// every later stage may break ties by id. Vertex ids are lexicographic ranks, so later passes also
+// sweep the points in x and touch a narrow window of vertex ids at a time.
+void sort_cells_canonically(FlatDt3& out) {
   const VertexId n = out.num_vertices();
   const CellId nc = out.num_cells();
-  auto smallest = [&](CellId c) {
-    const auto& v = out.cell_v[c];
-    return std::min({v[0], v[1], v[2], v[3]});  // the infinite vertex n is never the smallest
+  auto sorted = [&](CellId c) {
+    auto v = out.cell_v[c];
+    std::sort(v.begin(), v.end());
+    return v;
   };
-  std::vector<CellId> start(std::size_t(n) + 1, 0), rank(nc);
-  for (CellId c = 0; c < nc; ++c) ++start[smallest(c) + 1];
+  std::vector<CellId> start(std::size_t(n) + 1, 0), order(nc), rank(nc);
+  for (CellId c = 0; c < nc; ++c) ++start[sorted(c)[0] + 1];  // n is never the smallest
   for (VertexId v = 0; v < n; ++v) start[v + 1] += start[v];
-  for (CellId c = 0; c < nc; ++c) rank[c] = start[smallest(c)]++;
+  {
+    std::vector<CellId> fill(start.begin(), start.end() - 1);
+    for (CellId c = 0; c < nc; ++c) order[fill[sorted(c)[0]]++] = c;
+  }
+  parallel_for_range(n, [&](std::size_t v) {
+    std::sort(order.begin() + start[v], order.begin() + start[v + 1],
+              [&](CellId a, CellId b) { return sorted(a) < sorted(b); });
+  });
+  parallel_for_range(nc, [&](std::size_t r) { rank[order[r]] = CellId(r); });
   std::vector<std::array<VertexId, 4>> cell_v(nc);
   std::vector<std::array<CellId, 4>> cell_n(nc);
   parallel_for_range(nc, [&](std::size_t c) {
@@ -96,7 +106,8 @@ void build_incidences(FlatDt3& out) {
   const CellId nc = out.num_cells();
   const auto& P = out.points;
 
-  // Triangles: each finite facet is numbered from the cell with the smaller id.
+  // Triangles: each finite facet is numbered from the cell with the smaller id, the facets of a
+  // cell in the order of their opposite vertex, so triangle ids are canonical too.
   auto numbers = [&](CellId c, int i) {
     if (out.cell_n[c][i] < c) return false;
     for (int k = 0; k < 4; ++k)
@@ -118,7 +129,10 @@ void build_incidences(FlatDt3& out) {
   parallel_for_range(nc, [&](std::size_t ci) {
     const CellId c = CellId(ci);
     TriangleId t = first[c];
-    for (int i = 0; i < 4; ++i) {
+    std::array<int, 4> facets{0, 1, 2, 3};
+    std::sort(facets.begin(), facets.end(),
+              [&](int a, int b) { return out.cell_v[c][a] < out.cell_v[c][b]; });
+    for (int i : facets) {
       if (!numbers(c, i)) continue;
       std::array<VertexId, 3> v;
       int m = 0;
@@ -226,7 +240,7 @@ FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
     std::vector<Kernel::Point_3>().swap(input);
     copy_cells(dt, points, out);
   }
-  sort_cells_by_smallest_vertex(out);
+  sort_cells_canonically(out);
   build_incidences(out);
   return out;
 }

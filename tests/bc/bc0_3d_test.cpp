@@ -123,6 +123,34 @@ TEST(Bc0_3d, SameTrianglesForShuffledInputAndTwoThreads) {
   EXPECT_EQ(test::triangle_set_hash(one, greedy_one), test::triangle_set_hash(two, greedy_two));
 }
 
+// Ids are canonical: the flat arrays do not depend on input order or thread count (later stages
+// break ties by id).
+TEST(FlatDt3, IdsAreCanonicalForShuffledInputAndTwoThreads) {
+  std::vector<Point3> p;
+  std::uint64_t seed = 11;
+  for (int i = 0; i < 4000; ++i)
+    p.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  const FlatDt3 one = dt_of(p), two = dt_of(shuffled(p, 4), 2);
+  ASSERT_EQ(one.num_cells(), two.num_cells());
+  for (CellId c = 0; c < one.num_cells(); ++c) {
+    auto a = one.cell_v[c], b = two.cell_v[c];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b) << "cell " << c;
+    if (c > 0) {
+      auto prev = one.cell_v[c - 1];
+      std::sort(prev.begin(), prev.end());
+      ASSERT_LT(prev, a) << "cells not in sorted-tuple order at " << c;
+    }
+  }
+  EXPECT_EQ(one.tri_v, two.tri_v);
+  EXPECT_EQ(one.tri_c, two.tri_c);
+  EXPECT_EQ(one.tri_e, two.tri_e);
+  EXPECT_EQ(one.edge_v, two.edge_v);
+  EXPECT_EQ(one.edge_tris, two.edge_tris);
+  EXPECT_EQ(one.vertex_cells, two.vertex_cells);
+}
+
 TEST(Bc0_3d, RegularGridManyCosphericalPoints) {
   const auto p = grid(6);
   const FlatDt3 dt = dt_of(p);

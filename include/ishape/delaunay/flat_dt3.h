@@ -15,9 +15,10 @@ using CellId = std::uint32_t;
 // is unique for a point set), then CGAL's structure is freed.
 //
 // Vertices are the canonical point ids 0..n-1; the infinite vertex is n. Cells include the
-// infinite ones, so every finite triangle has exactly two cells. Cell, triangle and edge ids carry
-// no meaning (they follow CGAL's memory order, which differs between parallel runs): every
-// priority and every output order compares vertex tuples.
+// infinite ones, so every finite triangle has exactly two cells. Every id is canonical, a function
+// of the point set alone (not of CGAL's memory order or the thread count): cells are ordered by
+// their sorted vertex tuple, triangles by (smaller cell, opposite vertex), edges by (a, b), and
+// every incidence list ascending. So later stages may break ties by id (DESIGN.md contract 2).
 struct FlatDt3 {
   std::vector<Point3> points;
   std::vector<std::array<VertexId, 4>> cell_v;    // positively oriented when finite
