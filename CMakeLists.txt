@@ -72,6 +72,19 @@ add_library(ishape_recon2d
   src/recon2d/reconstruct2d.cpp)
 target_link_libraries(ishape_recon2d PUBLIC ishape_delaunay)
 
+# --- recon3d: the surface stages on flat arrays (Boost's header-only max-flow for the hole cover) -
+find_package(Boost REQUIRED)
+add_library(ishape_recon3d
+  src/recon3d/label_state3d.cpp
+  src/recon3d/edge_walk.cpp
+  src/recon3d/orient_deflated_walls.cpp
+  src/recon3d/cover_holes_min_cut.cpp
+  src/recon3d/inflate3d.cpp
+  src/recon3d/sculpt3d.cpp
+  src/recon3d/extract_surface.cpp
+  src/recon3d/reconstruct3d.cpp)
+target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)
+
 # --- the command line ----------------------------------------------------------------------------
 add_executable(ishape
   tools/ishape_main.cpp
@@ -80,7 +93,7 @@ add_executable(ishape
   tools/cmd_inspect.cpp
   tools/cmd_sample.cpp
   tools/cli_common.cpp)
-target_link_libraries(ishape PRIVATE ishape_recon2d ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ishape PRIVATE ishape_recon2d ishape_recon3d ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)

@@ -66,7 +66,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   const Bc0Result3d r = bc0_3d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local, timer);
 
   timer.start("write");
-  // Faces in vertex-triple order (ids carry no meaning), each with its deflated flag.
+  // Faces in vertex-triple order, each with its deflated flag.
   std::vector<std::size_t> order(r.triangles.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

@@ -1,30 +1,123 @@
 // ishape reconstruct IN -o OUT: the closed boundary through the points.
+#include <thread>
+
 #include "cli_common.h"
 #include "commands.h"
 #include "ishape/delaunay/flat_dt2.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/io/read_mesh.h"
+#include "ishape/io/write_mesh.h"
 #include "ishape/io/write_polygon.h"
+#include "ishape/mesh/mesh_topology.h"
 #include "ishape/recon2d/bc0_2d.h"
 #include "ishape/recon2d/reconstruct2d.h"
+#include "ishape/recon3d/reconstruct3d.h"
 
 namespace ishape::cli {
 
 namespace {
 struct ReconstructOptions {
-  std::string input, output, bc0 = "local";
+  std::string input, output, bc0 = "local", holes = "cut", stop_after = "sculpturing";
   bool show_bc0 = false;
   CommonOptions common;
 };
 
+int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, StageTimer& timer) {
+  const std::string ext = lower_extension(o.output);
+  if (ext != ".ply" && ext != ".off" && ext != ".obj")
+    throw UsageError(o.output + ": unknown output extension '" + ext +
+                     "' (3D results: .ply .off .obj)");
+  timer.start("delaunay");
+  const FlatDt3 dt = with_file(o.input, [&] {
+    return delaunay_3d(points.points, o.common.threads == 0 ? int(std::thread::hardware_concurrency())
+                                                             : o.common.threads);
+  });
+  Reconstruct3dOptions options;
+  options.bc0 = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
+  options.holes = o.holes == "none" ? HoleCover::none : HoleCover::min_cut;
+  options.stop_after = *stage_3d_from_name(o.stop_after);
+  const Reconstruction3d r = reconstruct_3d(dt, options, timer);
+
+  timer.start("write");
+  MeshOutput mesh;
+  mesh.faces = r.faces;
+  write_mesh(o.output, points, mesh);
+  timer.stop();
+
+  // Topology of the result by the independent mesh checker (never the labels' own bookkeeping).
+  MeshData as_mesh;
+  as_mesh.vertices = points.points;
+  as_mesh.triangles = r.faces;
+  const MeshTopology topo = mesh_topology(as_mesh);
+  if (!o.common.report_path.empty()) {
+    nlohmann::json rep = base_report("reconstruct", o.input, o.output, points, timer);
+    rep["bc0_definition"] = o.bc0;
+    rep["hole_cover"] = o.holes;
+    rep["stop_after"] = o.stop_after;
+    rep["delaunay_cells"] = dt.num_cells();
+    rep["delaunay_triangles"] = dt.num_triangles();
+    rep["bc0_triangles"] = r.bc0.size();
+    nlohmann::json rounds = nlohmann::json::array();
+    for (const HoleCoverRound& h : r.cover.rounds)
+      rounds.push_back({{"oriented", h.oriented},
+                        {"deflated_walls", h.deflated},
+                        {"seeded", h.seeded},
+                        {"sides_by_orientation", h.sides_by_orientation},
+                        {"caps", h.caps},
+                        {"cells_cut_off", h.cells_cut_off},
+                        {"cover_triangles", h.cover},
+                        {"cut_weight", h.flow}});
+    rep["hole_cover_rounds"] = rounds;
+    rep["hole_cover_triangles"] = r.cover.added.size();
+    rep["non_manifold_vertices_before_inflating"] = r.inflation.non_manifold_before;
+    rep["inflating_moves"] = r.inflation.moves;
+    rep["non_manifold_vertices_after_inflating"] = r.inflation.non_manifold_after;
+    rep["interior_components"] = r.sculpture.interior_components;
+    rep["bubbles"] = r.sculpture.bubbles;
+    rep["bubble_cells"] = r.sculpture.bubble_cells;
+    rep["sculpted_to_outside"] = r.sculpture.moved_outside;
+    rep["sculpted_to_inside"] = r.sculpture.moved_inside;
+    rep["membranes_removed"] = r.sculpture.membranes_outside;
+    rep["membranes_kept"] = r.sculpture.membranes_inside;
+    rep["membranes_without_legal_choice"] = r.sculpture.membranes_no_legal_choice;
+    rep["faces"] = r.faces.size();
+    rep["non_manifold_vertices"] = r.non_manifold_vertices;
+    rep["uninterpolated_count"] = r.off_surface.size();
+    nlohmann::json off = nlohmann::json::array();
+    for (VertexId v : r.off_surface)
+      off.push_back({{"id", v},
+                     {"input_index", points.first_input_index[v]},
+                     {"x", points.points[v].x},
+                     {"y", points.points[v].y},
+                     {"z", points.points[v].z}});
+    rep["uninterpolated"] = off;
+    rep["mean_curvature_sum"] = r.mean_curvature;
+    rep["closed"] = topo.closed;
+    rep["manifold"] = topo.manifold;
+    rep["components"] = topo.components;
+    rep["genus"] = topo.genus ? nlohmann::json(*topo.genus) : nlohmann::json(nullptr);
+    write_report(o.common.report_path, rep);
+  }
+  if (!o.common.quiet)
+    std::fprintf(stderr,
+                 "ishape: %s: %zu points -> %zu faces, %zu component(s), genus %s, %s, %zu "
+                 "uninterpolated, %.3f s -> %s\n",
+                 o.input.c_str(), points.points.size(), r.faces.size(), topo.components,
+                 topo.genus ? std::to_string(*topo.genus).c_str() : "-",
+                 topo.closed && topo.manifold ? "closed manifold" : "NOT a closed manifold",
+                 r.off_surface.size(), timer.total(), o.output.c_str());
+  return kOk;
+}
+
 int run_reconstruct(const ReconstructOptions& o) {
+  const ThreadLimit threads(o.common.threads);
+  StageTimer timer(show_progress(o.common));
+  const PointSet points = load_points(o.input, timer);
+  if (points.dim == 3) return run_reconstruct_3d(o, points, timer);
   const std::string ext = lower_extension(o.output);
   if (ext != ".obj" && ext != ".xy" && ext != ".svg")
     throw UsageError(o.output + ": unknown output extension '" + ext +
                      "' (2D results: .obj .xy .svg)");
-  const ThreadLimit threads(o.common.threads);
-  StageTimer timer(show_progress(o.common));
-  const PointSet points = load_points(o.input, timer);
-  if (points.dim != 2)
-    throw InputError(o.input + ": 3D point set; this version reconstructs 2D point sets only");
   timer.start("delaunay");
   const FlatDt2 dt = with_file(o.input, [&] { return delaunay_2d(xy_of(points)); });
   const Reconstruction2d r =
@@ -81,13 +174,22 @@ Subcommand add_reconstruct(CLI::App& app) {
   auto o = std::make_shared<ReconstructOptions>();
   CLI::App* sub = app.add_subcommand(
       "reconstruct",
-      "the intrinsic shape: one closed polygon through the points (2D). Output by extension: "
-      ".obj (vertices + one closed 'l' polyline), .xy (points in boundary order), .svg (drawing)");
+      "the intrinsic shape: a closed boundary through the points. 2D: one polygon, .obj "
+      "(vertices + one closed 'l' polyline), .xy (points in boundary order), .svg (drawing). "
+      "3D: a closed, oriented triangle mesh, .ply (binary), .off, .obj");
   sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
-  sub->add_option("-o,--output", o->output, "result file (.obj .xy .svg)")->required();
-  sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1)")
+  sub->add_option("-o,--output", o->output, "result file (2D: .obj .xy .svg; 3D: .ply .off .obj)")
+      ->required();
+  sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1/2)")
       ->check(CLI::IsMember({"local", "greedy"}));
-  sub->add_flag("--show-bc0", o->show_bc0, "SVG output: draw the Minimum Boundary Complex too");
+  sub->add_flag("--show-bc0", o->show_bc0, "2D SVG output: draw the Minimum Boundary Complex too");
+  sub->add_option("--holes", o->holes,
+                  "3D hull-hole cover: cut (default, minimum cut) or none")
+      ->check(CLI::IsMember({"cut", "none"}));
+  sub->add_option("--stop-after", o->stop_after,
+                  "3D: write the surface after this stage: bc0, holes, segmentation, inflating, "
+                  "sculpturing (default: all stages)")
+      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing"}));
   add_common_options(*sub, o->common);
   return {sub, [o] { return run_reconstruct(*o); }};
 }

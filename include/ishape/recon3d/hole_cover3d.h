@@ -1,0 +1,49 @@
+// include/ishape/recon3d/hole_cover3d.h
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "ishape/delaunay/flat_dt3.h"
+
+namespace ishape {
+
+// Inside sides of the deflated walls (walls with the outside on both sides) by orientation
+// propagation (ALGORITHMS.md §3.9, third round): a deflated triangle's partner across each of its
+// edges is the wall met by walking around the edge from one of its two cells, the walk whose swept
+// angle is closer to π (the flatter continuation). Surface walls know their inside (the cell that
+// is not outside); sides spread from them in synchronous breadth-first layers by majority vote of
+// the partners, so the result does not depend on any processing order. Ties stay unknown.
+// Returns, per triangle, its inside cell (for surface walls: the cell that is not outside), or
+// kNone.
+std::vector<CellId> orient_deflated_walls(const FlatDt3& dt, std::span<const std::uint8_t> wall,
+                                          std::span<const std::uint8_t> outside);
+
+// One round of the minimum-cut hull-hole cover.
+struct HoleCoverRound {
+  bool oriented = false;           // sides from orientation (rounds ≥ 1) or from flood depth only
+  std::size_t deflated = 0;        // walls with the outside on both sides
+  std::size_t seeded = 0;          // of them, with a deep (inside) side chosen
+  std::size_t sides_by_orientation = 0;
+  std::size_t caps = 0;            // surface walls rewarded for being closed off
+  std::size_t cells_cut_off = 0;   // outside cells moved behind the cover
+  std::size_t cover = 0;           // triangles added as walls
+  double flow = 0;                 // the cut's weight, relative to the largest triangle's λ²
+};
+
+struct HoleCover3d {
+  std::vector<TriangleId> added;  // sorted
+  std::vector<HoleCoverRound> rounds;
+};
+
+// The parameter-free minimum-cut cover of hull-holes (ALGORITHMS.md §3.9). Walls K start as
+// `wall` (BC0); per round: flood from infinity; a graph over the outside cells whose edges are the
+// non-wall triangles between them (capacity λ²), with source terms on the deep (inside) side and
+// sink terms on the shallow side of every deflated wall (round 0: flood depth; later rounds:
+// orientation, depth where unknown, plus cap terms), and the infinite cells tied to the sink. The
+// cut nearest the source (unique, hence deterministic) is the cover; its triangles become walls.
+// Repeats until a round adds nothing or `max_rounds` ran. Updates `wall`.
+HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
+                                int max_rounds = 6);
+
+}  // namespace ishape

@@ -1,0 +1,101 @@
+// include/ishape/recon3d/label_state3d.h
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "ishape/delaunay/flat_dt3.h"
+
+namespace ishape {
+
+// The label engine in 3D (ALGORITHMS.md §2): every cell of the Delaunay triangulation, infinite
+// ones included, is outside or not; the surface is the set of triangles with an outside cell on
+// one side and a non-outside cell on the other. Infinite cells are always outside and never move,
+// so the surface is always closed and free of self-intersections; what the stages must watch is
+// manifoldness at vertices, which `fan_status` decides.
+struct LabelState3d {
+  const FlatDt3* dt = nullptr;
+  std::vector<std::uint8_t> outside;  // per cell
+
+  bool on_surface(TriangleId t) const {
+    const auto& c = dt->tri_c[t];
+    return outside[c[0]] != outside[c[1]];
+  }
+};
+
+// Calls f(t) once for every finite triangle containing v.
+template <class F>
+void for_each_triangle_at(const FlatDt3& dt, VertexId v, F&& f) {
+  for (CellId c : dt.cells_around(v))
+    for (int i = 0; i < 4; ++i) {
+      if (dt.cell_v[c][i] == v) continue;
+      const TriangleId t = dt.cell_t[c][i];
+      if (t != kNone && dt.tri_c[t][0] == c) f(t);  // each triangle once, from its first cell
+    }
+}
+
+// How the triangles of a set around a vertex lie: none, exactly one closed fan (the vertex is a
+// manifold vertex of the set: its link is one cycle), or anything else.
+enum class FanStatus : std::uint8_t { none, one_fan, non_manifold };
+
+// `in_set(t)` says which triangles belong to the set. `scratch` avoids allocations in hot loops.
+template <class InSet>
+FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
+                     std::vector<std::array<VertexId, 2>>& scratch);
+FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
+                             std::vector<std::array<VertexId, 2>>& scratch);
+
+// The edge (a, b), a != b, of the triangulation, or kNone.
+EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b);
+
+// The outside of a wall set: cells reachable from the infinite cells without crossing a wall
+// triangle (infinite triangles are never walls). With `depth`, also each outside cell's number of
+// crossings from the infinite cells (0 for them; kNone for cells not outside).
+std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::uint8_t> wall,
+                                        std::vector<std::uint32_t>* depth = nullptr);
+
+// Surface triangles in id order.
+std::vector<TriangleId> surface_triangles(const LabelState3d& s);
+
+// ---------------------------------------------------------------------------------------------
+template <class InSet>
+FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
+                     std::vector<std::array<VertexId, 2>>& links) {
+  // Each triangle at v contributes its opposite edge to v's link, as two directed half-links.
+  links.clear();
+  for_each_triangle_at(dt, v, [&](TriangleId t) {
+    if (!in_set(t)) return;
+    const auto& tv = dt.tri_v[t];
+    VertexId x = tv[0], y = tv[1];
+    if (tv[0] == v) x = tv[1], y = tv[2];
+    else if (tv[1] == v) y = tv[2];
+    links.push_back({x, y});
+    links.push_back({y, x});
+  });
+  if (links.empty()) return FanStatus::none;
+  std::sort(links.begin(), links.end());
+  const std::size_t m = links.size();
+  // One fan: every link vertex has exactly two link neighbours and the link is one cycle.
+  if (m % 2 != 0) return FanStatus::non_manifold;
+  for (std::size_t i = 0; i < m; i += 2)
+    if (links[i][0] != links[i + 1][0] || (i + 2 < m && links[i + 2][0] == links[i][0]))
+      return FanStatus::non_manifold;
+  auto neighbours = [&](VertexId x) {
+    const auto it = std::lower_bound(links.begin(), links.end(), std::array<VertexId, 2>{x, 0});
+    return std::array<VertexId, 2>{(*it)[1], (*(it + 1))[1]};
+  };
+  const VertexId start = links[0][0];
+  VertexId prev = start, cur = links[0][1];
+  std::size_t steps = 1;
+  while (cur != start) {
+    const auto nb = neighbours(cur);
+    const VertexId next = nb[0] != prev ? nb[0] : nb[1];
+    prev = cur, cur = next;
+    if (++steps > m / 2) return FanStatus::non_manifold;
+  }
+  return steps == m / 2 ? FanStatus::one_fan : FanStatus::non_manifold;
+}
+
+}  // namespace ishape

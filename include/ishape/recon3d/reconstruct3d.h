@@ -1,0 +1,48 @@
+// include/ishape/recon3d/reconstruct3d.h
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ishape/core/bc0_kind.h"
+#include "ishape/core/stage_timer.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/recon3d/hole_cover3d.h"
+#include "ishape/recon3d/inflate3d.h"
+#include "ishape/recon3d/sculpt3d.h"
+
+namespace ishape {
+
+// Stages of the 3D method in the order they run; `stop_after` ends the pipeline after one of them
+// and returns the surface at that point.
+enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing };
+std::optional<Stage3d> stage_3d_from_name(const std::string& name);
+const char* stage_3d_name(Stage3d stage);
+
+enum class HoleCover { min_cut, none };
+
+struct Reconstruct3dOptions {
+  Bc0Kind bc0 = Bc0Kind::local;
+  HoleCover holes = HoleCover::min_cut;
+  Stage3d stop_after = Stage3d::sculpturing;
+};
+
+struct Reconstruction3d {
+  std::vector<TriangleId> bc0;                  // sorted
+  HoleCover3d cover;
+  Inflation3d inflation;
+  Sculpture3d sculpture;
+  std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
+  std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
+  std::size_t non_manifold_vertices = 0;        // of the result (0 after inflating)
+  double mean_curvature = 0;                    // Σ H_e of the result
+};
+
+// The 3D boundary construction (thesis chapter 5, ALGORITHMS.md §3) on a Delaunay triangulation:
+// BC0 -> hull-hole cover -> flood from infinity -> inflating -> sculpturing and membranes.
+// Stage timings go to `timer` under the names of stage_3d_name.
+Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& options,
+                                StageTimer& timer);
+
+}  // namespace ishape

@@ -1,0 +1,191 @@
+// The minimum-cut hull-hole cover (ALGORITHMS.md §3.9). Boost's Boykov–Kolmogorov max-flow on a
+// compressed sparse row graph; the cover is read from our own residual search, not from the
+// solver's trees, because the set reachable from the source in the residual graph is the same for
+// every maximum flow (so the cover is a function of the input alone).
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/range/iterator_range.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ishape/recon3d/edge_walk.h"
+#include "ishape/recon3d/hole_cover3d.h"
+#include "ishape/recon3d/label_state3d.h"
+
+namespace ishape {
+
+namespace {
+using Capacity = long long;
+constexpr Capacity kInfinite = Capacity(1) << 60;
+constexpr double kScale = double(1u << 31);  // λ² of the largest triangle
+
+struct Arc {
+  std::uint32_t from, to;
+  Capacity capacity;
+  std::uint32_t twin;  // index of the reverse arc in the input list
+};
+
+class CutGraph {
+ public:
+  explicit CutGraph(std::uint32_t nodes) : nodes_(nodes) {}
+  // u -> v with capacity c, and v -> u with capacity c_back, each the other's reverse.
+  void add(std::uint32_t u, std::uint32_t v, Capacity c, Capacity c_back) {
+    const auto k = std::uint32_t(arcs_.size());
+    arcs_.push_back({u, v, c, k + 1});
+    arcs_.push_back({v, u, c_back, k});
+  }
+  // Max flow from s to t; returns the nodes reachable from s in the residual graph.
+  std::vector<std::uint8_t> source_side(std::uint32_t s, std::uint32_t t, double& flow);
+
+ private:
+  std::uint32_t nodes_;
+  std::vector<Arc> arcs_;
+};
+
+std::vector<std::uint8_t> CutGraph::source_side(std::uint32_t s, std::uint32_t t, double& flow) {
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
+                                                   boost::no_property, boost::no_property,
+                                                   std::uint32_t, std::uint32_t>;
+  // Arcs sorted by tail (stable), so the graph's edge index is the position in `order`.
+  const std::size_t m = arcs_.size();
+  std::vector<std::uint32_t> order(m), position(m);
+  {
+    std::vector<std::uint32_t> start(std::size_t(nodes_) + 1, 0);
+    for (const Arc& a : arcs_) ++start[a.from + 1];
+    for (std::uint32_t v = 0; v < nodes_; ++v) start[v + 1] += start[v];
+    for (std::uint32_t k = 0; k < m; ++k) order[start[arcs_[k].from]++] = k;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(m);
+  for (std::uint32_t i = 0; i < m; ++i) {
+    ends[i] = {arcs_[order[i]].from, arcs_[order[i]].to};
+    position[order[i]] = i;
+  }
+  Graph g(boost::edges_are_sorted, ends.begin(), ends.end(), nodes_);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ends);
+  std::vector<Graph::edge_descriptor> descriptor(m);
+  for (auto e : boost::make_iterator_range(boost::edges(g))) descriptor[get(boost::edge_index, g, e)] = e;
+  std::vector<Capacity> capacity(m), residual(m);
+  std::vector<Graph::edge_descriptor> reverse(m);
+  for (std::uint32_t i = 0; i < m; ++i) {
+    const Arc& a = arcs_[order[i]];
+    capacity[i] = a.capacity;
+    reverse[i] = descriptor[position[a.twin]];
+  }
+  const auto edge_ix = get(boost::edge_index, g);
+  const auto vertex_ix = get(boost::vertex_index, g);
+  std::vector<boost::default_color_type> color(nodes_);
+  flow = double(boost::boykov_kolmogorov_max_flow(
+      g, boost::make_iterator_property_map(capacity.begin(), edge_ix),
+      boost::make_iterator_property_map(residual.begin(), edge_ix),
+      boost::make_iterator_property_map(reverse.begin(), edge_ix),
+      boost::make_iterator_property_map(color.begin(), vertex_ix), vertex_ix, s, t));
+  // Our own search over residual arcs from s.
+  std::vector<std::uint8_t> reached(nodes_, 0);
+  std::vector<std::uint32_t> stack{s};
+  reached[s] = 1;
+  while (!stack.empty()) {
+    const std::uint32_t u = stack.back();
+    stack.pop_back();
+    for (auto e : boost::make_iterator_range(boost::out_edges(u, g))) {
+      const std::uint32_t v = std::uint32_t(boost::target(e, g));
+      if (!reached[v] && residual[get(edge_ix, e)] > 0) reached[v] = 1, stack.push_back(v);
+    }
+  }
+  return reached;
+}
+
+CellId cell_other(const FlatDt3& dt, TriangleId t, CellId c) {
+  return dt.tri_c[t][0] == c ? dt.tri_c[t][1] : dt.tri_c[t][0];
+}
+}  // namespace
+
+HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
+                                int max_rounds) {
+  HoleCover3d result;
+  const TriangleId nt = dt.num_triangles();
+  const CellId nc = dt.num_cells();
+  double largest = 0;
+  for (double l2 : dt.tri_len2) largest = std::max(largest, l2);
+  auto weight = [&](TriangleId t) {
+    return std::max<Capacity>(1, Capacity(std::llround(dt.tri_len2[t] / largest * kScale)));
+  };
+  std::vector<std::uint32_t> depth, node(nc);
+  for (int round = 0; round < max_rounds; ++round) {
+    HoleCoverRound info;
+    info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
+    const std::vector<std::uint8_t> outside = flood_outside(dt, wall, &depth);
+    // Nodes: outside finite cells in id order, then one node for all infinite cells, source, sink.
+    std::uint32_t nodes = 0;
+    for (CellId c = 0; c < nc; ++c)
+      node[c] = outside[c] && !dt.is_infinite(c) ? nodes++ : kNone;
+    const std::uint32_t infinite = nodes, source = nodes + 1, sink = nodes + 2;
+    for (CellId c = 0; c < nc; ++c)
+      if (dt.is_infinite(c)) node[c] = infinite;
+    CutGraph graph(nodes + 3);
+    std::vector<TriangleId> passes;
+    for (TriangleId t = 0; t < nt; ++t) {
+      const auto& c = dt.tri_c[t];
+      if (!outside[c[0]] || !outside[c[1]]) continue;
+      if (!wall[t]) {
+        passes.push_back(t);
+        graph.add(node[c[0]], node[c[1]], weight(t), weight(t));
+      } else {
+        ++info.deflated;
+      }
+    }
+    const std::vector<CellId> inside =
+        info.oriented ? orient_deflated_walls(dt, wall, outside) : std::vector<CellId>();
+    std::vector<std::uint8_t> capped(info.oriented ? nt : 0, 0);
+    for (TriangleId t = 0; t < nt; ++t) {
+      const auto& c = dt.tri_c[t];
+      if (!wall[t] || !outside[c[0]] || !outside[c[1]]) continue;
+      CellId deep = kNone;
+      if (info.oriented && inside[t] != kNone) {
+        deep = inside[t];
+        ++info.sides_by_orientation;
+      } else if (depth[c[0]] != depth[c[1]]) {
+        deep = depth[c[0]] > depth[c[1]] ? c[0] : c[1];
+      }
+      if (deep == kNone) continue;
+      ++info.seeded;
+      graph.add(source, node[deep], weight(t), 0);
+      graph.add(node[cell_other(dt, t, deep)], sink, weight(t), 0);
+      if (!info.oriented || inside[t] == kNone) continue;
+      // Caps: a surface wall that a walk from the inside side meets from its outside cell closes
+      // the pocket between them; cutting it off removes that wall from the surface.
+      const auto& v = dt.tri_v[t];
+      const std::array<std::array<VertexId, 2>, 3> edges{{{v[0], v[1]}, {v[0], v[2]}, {v[1], v[2]}}};
+      for (const auto& e : edges) {
+        const EdgeWalkEnd w = walk_to_wall(dt, wall, t, e[0], e[1], deep, false);
+        const auto& wc = dt.tri_c[w.wall];
+        if (outside[wc[0]] != outside[wc[1]] && outside[w.cell] && !capped[w.wall]) {
+          capped[w.wall] = 1;
+          graph.add(source, node[w.cell], weight(w.wall), 0);
+          ++info.caps;
+        }
+      }
+    }
+    graph.add(infinite, sink, kInfinite, 0);
+    double flow = 0;
+    const std::vector<std::uint8_t> reached = graph.source_side(source, sink, flow);
+    info.flow = flow / kScale;
+    for (std::uint32_t k = 0; k < nodes; ++k) info.cells_cut_off += reached[k];
+    std::size_t added = 0;
+    for (TriangleId t : passes) {
+      const auto& c = dt.tri_c[t];
+      if (reached[node[c[0]]] != reached[node[c[1]]]) {
+        wall[t] = 1;
+        result.added.push_back(t);
+        ++added;
+      }
+    }
+    info.cover = added;
+    result.rounds.push_back(info);
+    if (added == 0) break;
+  }
+  std::sort(result.added.begin(), result.added.end());
+  return result;
+}
+
+}  // namespace ishape

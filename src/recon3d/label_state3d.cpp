@@ -1,0 +1,54 @@
+#include "ishape/recon3d/label_state3d.h"
+
+#include <algorithm>
+
+namespace ishape {
+
+FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
+                             std::vector<std::array<VertexId, 2>>& scratch) {
+  return fan_status(*s.dt, v, [&](TriangleId t) { return s.on_surface(t); }, scratch);
+}
+
+EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b) {
+  const std::array<VertexId, 2> key{std::min(a, b), std::max(a, b)};
+  const auto it = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), key);
+  return it != dt.edge_v.end() && *it == key ? EdgeId(it - dt.edge_v.begin()) : kNone;
+}
+
+std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::uint8_t> wall,
+                                        std::vector<std::uint32_t>* depth) {
+  const CellId nc = dt.num_cells();
+  std::vector<std::uint8_t> outside(nc, 0);
+  if (depth) depth->assign(nc, kNone);
+  // Breadth first, so the depth is the fewest crossings; the set itself does not depend on it.
+  std::vector<CellId> layer, next;
+  for (CellId c = 0; c < nc; ++c)
+    if (dt.is_infinite(c)) outside[c] = 1, layer.push_back(c);
+  for (std::uint32_t d = 0; !layer.empty(); ++d) {
+    next.clear();
+    for (CellId c : layer) {
+      if (depth) (*depth)[c] = d;
+      for (int i = 0; i < 4; ++i) {
+        const TriangleId t = dt.cell_t[c][i];
+        if (t != kNone && wall[t]) continue;
+        const CellId n = dt.cell_n[c][i];
+        if (outside[n]) continue;
+        outside[n] = 1;
+        // Infinite cells are all seeded at depth 0, so crossing an infinite triangle never
+        // reaches a new cell; every step here crosses one finite triangle.
+        next.push_back(n);
+      }
+    }
+    layer.swap(next);
+  }
+  return outside;
+}
+
+std::vector<TriangleId> surface_triangles(const LabelState3d& s) {
+  std::vector<TriangleId> out;
+  for (TriangleId t = 0; t < s.dt->num_triangles(); ++t)
+    if (s.on_surface(t)) out.push_back(t);
+  return out;
+}
+
+}  // namespace ishape

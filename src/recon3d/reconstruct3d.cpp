@@ -1,0 +1,60 @@
+#include "ishape/recon3d/reconstruct3d.h"
+
+#include "ishape/bc/greedy_bc0.h"
+#include "ishape/bc/local_bc0.h"
+#include "ishape/bc/spanning_triangles.h"
+#include "ishape/recon3d/extract_surface.h"
+
+namespace ishape {
+
+namespace {
+constexpr const char* kNames[] = {"bc0", "holes", "segmentation", "inflating", "sculpturing"};
+}
+
+const char* stage_3d_name(Stage3d stage) { return kNames[int(stage)]; }
+
+std::optional<Stage3d> stage_3d_from_name(const std::string& name) {
+  for (int i = 0; i < 5; ++i)
+    if (name == kNames[i]) return Stage3d(i);
+  return std::nullopt;
+}
+
+Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o,
+                                StageTimer& timer) {
+  Reconstruction3d r;
+  timer.start("bc0");
+  const auto spanning = spanning_triangles(dt, all_triangles(dt));
+  r.bc0 = o.bc0 == Bc0Kind::greedy ? greedy_bc0(dt, spanning) : local_bc0(dt, spanning);
+  std::vector<std::uint8_t> wall(dt.num_triangles(), 0);
+  for (TriangleId t : r.bc0) wall[t] = 1;
+  LabelState3d s{&dt, {}};
+  auto finish = [&] {
+    timer.start("extract");
+    r.faces = extract_surface(s);
+    r.off_surface = vertices_off_surface(s);
+    std::vector<std::array<VertexId, 2>> scratch;
+    for (VertexId v = 0; v < dt.num_vertices(); ++v)
+      r.non_manifold_vertices += surface_fan_status(s, v, scratch) == FanStatus::non_manifold;
+    r.mean_curvature = surface_mean_curvature(s);
+    timer.stop();
+    return r;
+  };
+  auto stop_here = [&](Stage3d stage) { return o.stop_after == stage; };
+  if (stop_here(Stage3d::bc0)) {
+    s.outside = flood_outside(dt, wall);
+    return finish();
+  }
+  timer.start("holes");
+  if (o.holes == HoleCover::min_cut) r.cover = cover_holes_min_cut(dt, wall);
+  timer.start("segmentation");
+  s.outside = flood_outside(dt, wall);
+  if (stop_here(Stage3d::holes) || stop_here(Stage3d::segmentation)) return finish();
+  timer.start("inflating");
+  r.inflation = inflate_3d(s);
+  if (stop_here(Stage3d::inflating)) return finish();
+  timer.start("sculpturing");
+  r.sculpture = sculpt_3d(s, wall);
+  return finish();
+}
+
+}  // namespace ishape

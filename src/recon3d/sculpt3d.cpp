@@ -1,0 +1,241 @@
+#include "ishape/recon3d/sculpt3d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <tuple>
+
+#include "ishape/recon3d/geometry3d.h"
+
+namespace ishape {
+
+namespace {
+constexpr int kOutside = 0, kBubble = -1;
+
+// Components of the cells with `member(c)`, connected across triangles with `joins(t)`, numbered
+// from 0 in the order of their smallest cell id. kNone for non-members.
+template <class Member, class Joins>
+std::vector<std::uint32_t> components(const FlatDt3& dt, Member member, Joins joins) {
+  std::vector<std::uint32_t> comp(dt.num_cells(), kNone);
+  std::vector<CellId> stack;
+  std::uint32_t count = 0;
+  for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
+    if (!member(c0) || comp[c0] != kNone) continue;
+    comp[c0] = count;
+    stack.assign(1, c0);
+    while (!stack.empty()) {
+      const CellId c = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        const CellId d = dt.cell_n[c][i];
+        const TriangleId t = dt.cell_t[c][i];
+        if (member(d) && comp[d] == kNone && t != kNone && joins(t)) comp[d] = count, stack.push_back(d);
+      }
+    }
+    ++count;
+  }
+  return comp;
+}
+
+// Σ H_e over the surface edges at the given vertices (each edge once).
+double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> vertices) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<EdgeId> edges;
+  for (VertexId v : vertices)
+    for_each_triangle_at(dt, v, [&](TriangleId t) {
+      if (s.on_surface(t))
+        for (EdgeId e : dt.tri_e[t]) edges.push_back(e);
+    });
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  double sum = 0;
+  const auto& P = dt.points;
+  for (EdgeId e : edges) {
+    VertexId apex[2];
+    int k = 0;
+    for (TriangleId t : dt.triangles_around(e)) {
+      if (!s.on_surface(t)) continue;
+      if (k < 2)
+        for (VertexId w : dt.tri_v[t])
+          if (w != dt.edge_v[e][0] && w != dt.edge_v[e][1]) apex[k] = w;
+      ++k;
+    }
+    if (k == 2)
+      sum += geom::edge_mean_curvature(P[dt.edge_v[e][0]], P[dt.edge_v[e][1]], P[apex[0]], P[apex[1]]);
+  }
+  return sum;
+}
+}  // namespace
+
+double surface_mean_curvature(const LabelState3d& s) {
+  std::vector<VertexId> all(s.dt->num_vertices());
+  for (VertexId v = 0; v < all.size(); ++v) all[v] = v;
+  return local_mean_curvature(s, all);
+}
+
+Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
+  const FlatDt3& dt = *s.dt;
+  const VertexId n = dt.num_vertices();
+  const CellId nc = dt.num_cells();
+  const auto& P = dt.points;
+  Sculpture3d r;
+  std::vector<std::array<VertexId, 2>> scratch;
+
+  // Inside parts split by the walls; a vertex is thin when surface and inner walls form one fan.
+  const auto inner = components(
+      dt, [&](CellId c) { return !s.outside[c]; }, [&](TriangleId t) { return !wall[t]; });
+  auto kept = [&](TriangleId t) {
+    const auto& c = dt.tri_c[t];
+    return s.on_surface(t) || (wall[t] && !s.outside[c[0]] && !s.outside[c[1]]);
+  };
+  std::vector<std::uint8_t> interior(nc, 0);  // per inner component
+  for (VertexId v = 0; v < n; ++v) {
+    if (fan_status(dt, v, kept, scratch) != FanStatus::one_fan) continue;
+    for (CellId c : dt.cells_around(v))
+      if (!s.outside[c]) interior[inner[c]] = 1;
+  }
+  // Labels: 0 outside, k > 0 the k-th interior component, -1 bubble.
+  std::vector<int> label(nc, kOutside);
+  std::vector<int> interior_label(nc, 0);
+  for (CellId c = 0; c < nc; ++c) {
+    if (s.outside[c]) continue;
+    const std::uint32_t k = inner[c];
+    if (!interior[k]) {
+      label[c] = kBubble;
+      ++r.bubble_cells;
+      continue;
+    }
+    if (!interior_label[k]) interior_label[k] = int(++r.interior_components);
+    label[c] = interior_label[k];
+  }
+  {
+    std::vector<std::uint8_t> seen(nc, 0);
+    for (CellId c = 0; c < nc; ++c)
+      if (label[c] == kBubble && !seen[inner[c]]) seen[inner[c]] = 1, ++r.bubbles;
+  }
+
+  // The facet of smallest circumradius of each bubble cell (ties: smaller triangle id).
+  auto smallest_circle_facet = [&](CellId q) {
+    int best = 0;
+    double best_r = INFINITY;
+    for (int i = 0; i < 4; ++i) {
+      const auto& v = dt.tri_v[dt.cell_t[q][i]];
+      const double rad = geom::circumradius(P[v[0]], P[v[1]], P[v[2]]);
+      if (rad < best_r || (rad == best_r && dt.cell_t[q][i] < dt.cell_t[q][best])) best = i, best_r = rad;
+    }
+    return best;
+  };
+  auto separates = [&](TriangleId t, int a) {
+    const auto& c = dt.tri_c[t];
+    return (label[c[0]] == a) != (label[c[1]] == a);
+  };
+  auto vertex_on_boundary = [&](VertexId v, int a) {
+    bool on = false;
+    for_each_triangle_at(dt, v, [&](TriangleId t) { on = on || separates(t, a); });
+    return on;
+  };
+  auto edge_on_boundary = [&](VertexId x, VertexId y, int a) {
+    const EdgeId e = find_edge(dt, x, y);
+    for (TriangleId t : dt.triangles_around(e))
+      if (separates(t, a)) return true;
+    return false;
+  };
+  // Priority of moving bubble cell q into component a: λ of its largest shared facet, or < 0.
+  auto priority = [&](CellId q, int a) -> double {
+    if (label[q] != kBubble) return -1;
+    int shared[4], count = 0;
+    for (int i = 0; i < 4; ++i)
+      if (label[dt.cell_n[q][i]] == a) shared[count++] = i;
+    if (count == 0 || count > 2) return -1;
+    const int small = smallest_circle_facet(q);
+    for (int k = 0; k < count; ++k)
+      if (shared[k] == small) return -1;
+    if (count == 1 && vertex_on_boundary(dt.cell_v[q][shared[0]], a)) return -1;
+    if (count == 2 && edge_on_boundary(dt.cell_v[q][shared[0]], dt.cell_v[q][shared[1]], a))
+      return -1;
+    double best = 0;
+    for (int k = 0; k < count; ++k) best = std::max(best, dt.tri_len2[dt.cell_t[q][shared[k]]]);
+    return best;
+  };
+  using Entry = std::tuple<double, CellId, int>;
+  auto later = [](const Entry& x, const Entry& y) {  // largest first, then smaller cell, label
+    if (std::get<0>(x) != std::get<0>(y)) return std::get<0>(x) < std::get<0>(y);
+    if (std::get<1>(x) != std::get<1>(y)) return std::get<1>(x) > std::get<1>(y);
+    return std::get<2>(x) > std::get<2>(y);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
+  auto push_cell = [&](CellId q) {
+    if (label[q] != kBubble) return;
+    int seen[4], m = 0;
+    for (int i = 0; i < 4; ++i) {
+      const int a = label[dt.cell_n[q][i]];
+      if (a == kBubble || std::find(seen, seen + m, a) != seen + m) continue;
+      seen[m++] = a;
+      if (const double p = priority(q, a); p >= 0) heap.push({p, q, a});
+    }
+  };
+  for (CellId q = 0; q < nc; ++q) push_cell(q);
+  while (!heap.empty()) {
+    const auto [p, q, a] = heap.top();
+    heap.pop();
+    const double now = priority(q, a);
+    if (now < 0) continue;
+    if (now != p) {
+      heap.push({now, q, a});
+      continue;
+    }
+    label[q] = a;
+    if (a == kOutside) s.outside[q] = 1, ++r.moved_outside;
+    else ++r.moved_inside;
+    for (VertexId v : dt.cell_v[q])
+      for (CellId c : dt.cells_around(v)) push_cell(c);
+  }
+
+  // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.
+  const auto groups = components(
+      dt, [&](CellId c) { return label[c] == kBubble; }, [](TriangleId) { return true; });
+  std::vector<std::vector<CellId>> members;
+  for (CellId c = 0; c < nc; ++c) {
+    if (groups[c] == kNone) continue;
+    if (groups[c] >= members.size()) members.resize(groups[c] + 1);
+    members[groups[c]].push_back(c);
+  }
+  for (const auto& cells : members) {
+    bool touches_outside = false;
+    std::vector<VertexId> vertices;
+    for (CellId c : cells) {
+      for (int i = 0; i < 4; ++i) touches_outside |= s.outside[dt.cell_n[c][i]] != 0;
+      for (VertexId v : dt.cell_v[c]) vertices.push_back(v);
+    }
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    auto violations = [&] {
+      std::size_t bad = 0;
+      for (VertexId v : vertices) bad += surface_fan_status(s, v, scratch) != FanStatus::one_fan;
+      return bad;
+    };
+    const std::size_t bad_inside = violations();
+    bool give_outside = false;
+    if (touches_outside) {
+      const double h_inside = local_mean_curvature(s, vertices);
+      for (CellId c : cells) s.outside[c] = 1;
+      const std::size_t bad_outside = violations();
+      const double h_outside = local_mean_curvature(s, vertices);
+      if (bad_outside == 0 && (bad_inside > 0 || h_outside < h_inside)) {
+        give_outside = true;
+      } else if (bad_outside > 0 && bad_inside > 0) {
+        give_outside = bad_outside < bad_inside;
+        ++r.membranes_no_legal_choice;
+      }
+      if (!give_outside)
+        for (CellId c : cells) s.outside[c] = 0;
+    } else if (bad_inside > 0) {
+      ++r.membranes_no_legal_choice;
+    }
+    for (CellId c : cells) label[c] = give_outside ? kOutside : kBubble;
+    ++(give_outside ? r.membranes_outside : r.membranes_inside);
+  }
+  return r;
+}
+
+}  // namespace ishape
