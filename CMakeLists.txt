@@ -99,7 +99,7 @@ add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)
 
 # --- synthetic curves with known polygons (tests, benchmarks, the default input) -----------------
-add_library(ishape_synth src/synth/curves2d.cpp src/synth/surface_sample.cpp)
+add_library(ishape_synth src/synth/curves2d.cpp src/synth/surface_sample.cpp src/synth/vertex_variants.cpp)
 target_link_libraries(ishape_synth PUBLIC ishape_io)
 
 # bench/ always defines the 2-opt baseline library (the tests compare with it); its benchmark

@@ -7,6 +7,7 @@
 #include "ishape/io/read_mesh.h"
 #include "ishape/io/write_mesh.h"
 #include "ishape/synth/surface_sample.h"
+#include "ishape/synth/vertex_variants.h"
 
 namespace ishape::cli {
 
@@ -14,7 +15,8 @@ namespace {
 struct SampleOptions {
   std::string mesh, output;
   std::size_t count = 100000;
-  double nonuniform = 1, noise = 0;
+  double nonuniform = 1, noise = 0, keep = 1;
+  bool vertices = false;
   std::uint64_t seed = 1;
   CommonOptions common;
 };
@@ -27,14 +29,20 @@ int run_sample(const SampleOptions& o) {
   timer.start("read");
   const MeshData m = with_file(o.mesh, [&] { return read_mesh_file(o.mesh, true); });
   timer.start("sample");
-  const std::vector<Point3> out =
-      with_file(o.mesh, [&] { return synth::sample_surface(m, o.count, o.nonuniform, o.noise, o.seed); });
+  std::vector<Point3> out;
+  if (o.vertices) {  // the mesh's own vertices: a random share, then noise
+    if (m.vertices.size() < 4) throw InputError(o.mesh + ": fewer than 4 vertices");
+    out = synth::add_noise(synth::random_subset(m.vertices, o.keep, o.seed), o.noise, o.seed + 1);
+  } else {
+    out = with_file(o.mesh, [&] { return synth::sample_surface(m, o.count, o.nonuniform, o.noise, o.seed); });
+  }
   timer.start("write");
   write_points(o.output, out);
   timer.stop();
   if (!o.common.quiet)
-    std::fprintf(stderr, "ishape: %s: %zu points sampled (non-uniform %.3g, noise %.3g) -> %s\n",
-                 o.mesh.c_str(), out.size(), o.nonuniform, o.noise, o.output.c_str());
+    std::fprintf(stderr, "ishape: %s: %zu points %s (non-uniform %.3g, noise %.3g) -> %s\n",
+                 o.mesh.c_str(), out.size(), o.vertices ? "from its vertices" : "sampled",
+                 o.vertices ? 1.0 : o.nonuniform, o.noise, o.output.c_str());
   return kOk;
 }
 }  // namespace
@@ -52,6 +60,10 @@ Subcommand add_sample(CLI::App& app) {
   sub->add_option("--noise", o->noise, "Gaussian noise, sigma relative to the bounding-box diagonal")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--seed", o->seed, "random seed (same seed, same points)");
+  sub->add_flag("--vertices", o->vertices,
+                "take the mesh's vertices instead of sampling its surface (with --keep, --noise)");
+  sub->add_option("--keep", o->keep, "with --vertices: keep this share of them, chosen at random")
+      ->check(CLI::Range(0.0, 1.0));
   add_common_options(*sub, o->common);
   return {sub, [o] { return run_sample(*o); }};
 }
