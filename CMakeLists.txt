@@ -79,8 +79,11 @@ add_library(ishape_recon3d
   src/recon3d/edge_walk.cpp
   src/recon3d/orient_deflated_walls.cpp
   src/recon3d/cover_holes_min_cut.cpp
+  src/recon3d/star_repair3d.cpp
   src/recon3d/inflate3d.cpp
   src/recon3d/sculpt3d.cpp
+  src/recon3d/connect_components3d.cpp
+  src/recon3d/expose_vertices3d.cpp
   src/recon3d/extract_surface.cpp
   src/recon3d/reconstruct3d.cpp)
 target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)

@@ -17,7 +17,8 @@ namespace ishape::cli {
 
 namespace {
 struct ReconstructOptions {
-  std::string input, output, bc0 = "local", holes = "cut", stop_after = "sculpturing";
+  std::string input, output, bc0 = "local", holes = "cut", stop_after = "connecting";
+  bool keep_pieces = false;
   bool show_bc0 = false;
   CommonOptions common;
 };
@@ -36,6 +37,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
   options.bc0 = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
   options.holes = o.holes == "none" ? HoleCover::none : HoleCover::min_cut;
   options.stop_after = *stage_3d_from_name(o.stop_after);
+  options.connect = !o.keep_pieces;
   const Reconstruction3d r = reconstruct_3d(dt, options, timer);
 
   timer.start("write");
@@ -69,6 +71,11 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                         {"cut_weight", h.flow}});
     rep["hole_cover_rounds"] = rounds;
     rep["hole_cover_triangles"] = r.cover.added.size();
+    rep["star_repair"] = {{"non_manifold_vertices", r.repair.non_manifold_before},
+                          {"group_flips", r.repair.group_flips},
+                          {"cells_to_outside", r.repair.cells_to_outside},
+                          {"cells_to_inside", r.repair.cells_to_inside},
+                          {"vertices_given_up", r.repair.vertices_given_up}};
     rep["non_manifold_vertices_before_inflating"] = r.inflation.non_manifold_before;
     rep["inflating_moves"] = r.inflation.moves;
     rep["non_manifold_vertices_after_inflating"] = r.inflation.non_manifold_after;
@@ -80,6 +87,15 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["membranes_removed"] = r.sculpture.membranes_outside;
     rep["membranes_kept"] = r.sculpture.membranes_inside;
     rep["membranes_without_legal_choice"] = r.sculpture.membranes_no_legal_choice;
+    rep["repair_after_sculpturing_flips"] = r.repair_after_sculpturing.group_flips;
+    auto joined = [](const Connection3d& c) {
+      return nlohmann::json{{"pieces_before", c.pieces_before}, {"pieces_after", c.pieces_after},
+                            {"bridges", c.bridges}, {"bridge_cells", c.bridge_cells},
+                            {"refused", c.refused}};
+    };
+    rep["inside_pieces"] = joined(r.inside_pieces);
+    rep["cavities"] = joined(r.cavities);
+    rep["cells_moved_to_expose_points"] = r.exposed;
     rep["faces"] = r.faces.size();
     rep["non_manifold_vertices"] = r.non_manifold_vertices;
     rep["uninterpolated_count"] = r.off_surface.size();
@@ -188,8 +204,11 @@ Subcommand add_reconstruct(CLI::App& app) {
       ->check(CLI::IsMember({"cut", "none"}));
   sub->add_option("--stop-after", o->stop_after,
                   "3D: write the surface after this stage: bc0, holes, segmentation, inflating, "
-                  "sculpturing (default: all stages)")
-      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing"}));
+                  "sculpturing, connecting (default: all stages)")
+      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing", "connecting"}));
+  sub->add_flag("--keep-pieces", o->keep_pieces,
+                "3D: do not join separate pieces of the surface into one (for scenes of several "
+                "objects)");
   add_common_options(*sub, o->common);
   return {sub, [o] { return run_reconstruct(*o); }};
 }

@@ -52,3 +52,23 @@ std::vector<TriangleId> surface_triangles(const LabelState3d& s) {
 }
 
 }  // namespace ishape
+
+namespace ishape {
+std::size_t fill_cavities(LabelState3d& s) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<std::uint8_t> reached(dt.num_cells(), 0);
+  std::vector<CellId> stack;
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    if (dt.is_infinite(c)) reached[c] = 1, stack.push_back(c);
+  while (!stack.empty()) {
+    const CellId c = stack.back();
+    stack.pop_back();
+    for (CellId d : dt.cell_n[c])
+      if (s.outside[d] && !reached[d]) reached[d] = 1, stack.push_back(d);
+  }
+  std::size_t filled = 0;
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    if (s.outside[c] && !reached[c]) s.outside[c] = 0, ++filled;
+  return filled;
+}
+}  // namespace ishape

@@ -3,18 +3,21 @@
 #include "ishape/bc/greedy_bc0.h"
 #include "ishape/bc/local_bc0.h"
 #include "ishape/bc/spanning_triangles.h"
+#include "ishape/recon3d/expose_vertices3d.h"
 #include "ishape/recon3d/extract_surface.h"
 
 namespace ishape {
 
 namespace {
-constexpr const char* kNames[] = {"bc0", "holes", "segmentation", "inflating", "sculpturing"};
-}
+constexpr const char* kNames[] = {"bc0",       "holes",       "segmentation",
+                                  "inflating", "sculpturing", "connecting"};
+constexpr int kStages = 6;
+}  // namespace
 
 const char* stage_3d_name(Stage3d stage) { return kNames[int(stage)]; }
 
 std::optional<Stage3d> stage_3d_from_name(const std::string& name) {
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < kStages; ++i)
     if (name == kNames[i]) return Stage3d(i);
   return std::nullopt;
 }
@@ -49,11 +52,20 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   timer.start("segmentation");
   s.outside = flood_outside(dt, wall);
   if (stop_here(Stage3d::holes) || stop_here(Stage3d::segmentation)) return finish();
+  // Star repair first, then the thesis' inflating for whatever it left (decisions-3d-surface.md).
   timer.start("inflating");
+  r.repair = repair_stars_3d(s);
   r.inflation = inflate_3d(s);
   if (stop_here(Stage3d::inflating)) return finish();
   timer.start("sculpturing");
   r.sculpture = sculpt_3d(s, wall);
+  r.repair_after_sculpturing = repair_stars_3d(s);  // membranes without a legal choice
+  if (stop_here(Stage3d::sculpturing) || !o.connect) return finish();
+  timer.start("connecting");
+  const auto repair = [](LabelState3d& x) { repair_stars_3d(x); };
+  r.inside_pieces = connect_pieces_3d(s, 0, repair);
+  r.cavities = connect_pieces_3d(s, 1, repair);
+  r.exposed = expose_buried_vertices(s);
   return finish();
 }
 

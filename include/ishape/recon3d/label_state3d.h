@@ -99,3 +99,9 @@ FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
 }
 
 }  // namespace ishape
+
+namespace ishape {
+// Outside cells that the infinite cells cannot reach through outside cells (cavities sealed by
+// earlier label changes) become inside, so the outside is always one region. Returns how many.
+std::size_t fill_cavities(LabelState3d& s);
+}  // namespace ishape

@@ -8,15 +8,17 @@
 #include "ishape/core/bc0_kind.h"
 #include "ishape/core/stage_timer.h"
 #include "ishape/delaunay/flat_dt3.h"
+#include "ishape/recon3d/connect_components3d.h"
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/inflate3d.h"
 #include "ishape/recon3d/sculpt3d.h"
+#include "ishape/recon3d/star_repair3d.h"
 
 namespace ishape {
 
 // Stages of the 3D method in the order they run; `stop_after` ends the pipeline after one of them
 // and returns the surface at that point.
-enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing };
+enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing, connecting };
 std::optional<Stage3d> stage_3d_from_name(const std::string& name);
 const char* stage_3d_name(Stage3d stage);
 
@@ -25,14 +27,19 @@ enum class HoleCover { min_cut, none };
 struct Reconstruct3dOptions {
   Bc0Kind bc0 = Bc0Kind::local;
   HoleCover holes = HoleCover::min_cut;
-  Stage3d stop_after = Stage3d::sculpturing;
+  Stage3d stop_after = Stage3d::connecting;
+  bool connect = true;  // join inside pieces and outside cavities (docs/decisions-3d-surface.md)
 };
 
 struct Reconstruction3d {
   std::vector<TriangleId> bc0;                  // sorted
   HoleCover3d cover;
+  StarRepair3d repair;              // before inflating
   Inflation3d inflation;
   Sculpture3d sculpture;
+  StarRepair3d repair_after_sculpturing;
+  Connection3d inside_pieces, cavities;
+  std::size_t exposed = 0;          // cells moved outside to bring buried points to the surface
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
   std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
   std::size_t non_manifold_vertices = 0;        // of the result (0 after inflating)
@@ -40,7 +47,8 @@ struct Reconstruction3d {
 };
 
 // The 3D boundary construction (thesis chapter 5, ALGORITHMS.md §3) on a Delaunay triangulation:
-// BC0 -> hull-hole cover -> flood from infinity -> inflating -> sculpturing and membranes.
+// BC0 -> hull-hole cover -> flood from infinity -> star repair and inflating -> sculpturing and
+// membranes -> joining pieces, exposing buried points.
 // Stage timings go to `timer` under the names of stage_3d_name.
 Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& options,
                                 StageTimer& timer);

@@ -1,0 +1,32 @@
+// include/ishape/recon3d/connect_components3d.h
+#pragma once
+#include <cstddef>
+#include <functional>
+
+#include "ishape/recon3d/label_state3d.h"
+
+namespace ishape {
+
+struct Connection3d {
+  std::size_t pieces_before = 0, pieces_after = 0;
+  std::size_t bridges = 0;       // bridges kept
+  std::size_t bridge_cells = 0;  // cells that changed side for them
+  std::size_t refused = 0;       // bridges undone because the repair did not keep them
+};
+
+// Face-connected regions of the cells whose label is `outside`: per cell its region (kNone for
+// the other label), numbered in the order of their smallest cell.
+std::vector<std::uint32_t> label_regions(const LabelState3d& s, std::uint8_t outside,
+                                         std::uint32_t& count);
+
+// Joins the pieces of one label into one region (docs/decisions-3d-surface.md). Inside
+// (`outside` = 0): every face-connected inside region is a piece. Outside (`outside` = 1): the
+// cavities, outside regions without an infinite cell. Repeatedly the smallest piece (fewest cells,
+// then smallest cell id) is bridged to another region of its label by the cheapest chain of finite
+// cells of the other label (Dijkstra across facets, each cell costing its longest edge, ties by
+// cell id); the chain changes side and `repair` restores manifold vertices. A bridge that the
+// repair does not keep is undone and its piece left alone.
+Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside,
+                               const std::function<void(LabelState3d&)>& repair);
+
+}  // namespace ishape

@@ -1,0 +1,31 @@
+// include/ishape/recon3d/star_repair3d.h
+#pragma once
+#include <cstddef>
+
+#include "ishape/recon3d/label_state3d.h"
+
+namespace ishape {
+
+struct StarRepair3d {
+  std::size_t non_manifold_before = 0;
+  std::size_t group_flips = 0;
+  std::size_t cells_to_outside = 0, cells_to_inside = 0;
+  std::size_t vertices_given_up = 0;  // still non-manifold after kMaxVisits visits
+  StarRepair3d& operator+=(const StarRepair3d& o);
+};
+
+// Star repair (ALGORITHMS.md §3.9, settled in docs/decisions-3d-surface.md): the cells around a
+// surface vertex fall into groups of equal label, connected through triangles at the vertex; the
+// vertex is manifold exactly when there are two. While a vertex has more, one group changes label:
+// never a group with an infinite cell; with `keep_points`, never one whose change leaves a vertex
+// without surface; then outside groups before inside ones (filling keeps thin parts connected,
+// carving cuts them), then the fewest cells, then the smallest cell id. Vertices are visited
+// smallest id first and revisited when a cell of theirs changes, so the result depends on the
+// labels alone.
+StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points);
+
+// The repair used between stages: first keeping every point on the surface, then, for what is
+// left, without that guard.
+StarRepair3d repair_stars_3d(LabelState3d& s);
+
+}  // namespace ishape

@@ -1,0 +1,119 @@
+#include "ishape/recon3d/star_repair3d.h"
+
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+namespace ishape {
+
+namespace {
+constexpr int kMaxVisits = 20;
+
+// Groups of the cells around v, connected through triangles at v between cells of equal label;
+// each group sorted.
+std::vector<std::vector<CellId>> star_groups(const LabelState3d& s, VertexId v) {
+  const FlatDt3& dt = *s.dt;
+  const auto cells = dt.cells_around(v);  // ascending
+  std::vector<int> group(cells.size(), -1);
+  auto slot = [&](CellId c) {
+    return int(std::lower_bound(cells.begin(), cells.end(), c) - cells.begin());
+  };
+  std::vector<std::vector<CellId>> groups;
+  std::vector<int> stack;
+  for (int k0 = 0; k0 < int(cells.size()); ++k0) {
+    if (group[k0] >= 0) continue;
+    const int g = int(groups.size());
+    groups.emplace_back();
+    group[k0] = g;
+    stack.assign(1, k0);
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      const CellId c = cells[k];
+      groups[g].push_back(c);
+      for (int i = 0; i < 4; ++i) {
+        if (dt.cell_v[c][i] == v) continue;  // the facet opposite v does not contain v
+        const CellId d = dt.cell_n[c][i];
+        if (s.outside[d] != s.outside[c]) continue;
+        const int kd = slot(d);
+        if (group[kd] < 0) group[kd] = g, stack.push_back(kd);
+      }
+    }
+    std::sort(groups[g].begin(), groups[g].end());
+  }
+  return groups;
+}
+}  // namespace
+
+StarRepair3d& StarRepair3d::operator+=(const StarRepair3d& o) {
+  group_flips += o.group_flips;
+  cells_to_outside += o.cells_to_outside;
+  cells_to_inside += o.cells_to_inside;
+  vertices_given_up = o.vertices_given_up;  // what the last pass left
+  return *this;
+}
+
+StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points) {
+  const FlatDt3& dt = *s.dt;
+  const VertexId n = dt.num_vertices(), inf = dt.infinite_vertex();
+  StarRepair3d r;
+  std::vector<std::array<VertexId, 2>> scratch;
+  std::set<VertexId> work;
+  for (VertexId v = 0; v < n; ++v)
+    if (surface_fan_status(s, v, scratch) == FanStatus::non_manifold) work.insert(v);
+  r.non_manifold_before = work.size();
+  auto flip = [&](const std::vector<CellId>& g) {
+    const std::uint8_t to = !s.outside[g[0]];
+    for (CellId c : g) s.outside[c] = to;
+  };
+  auto buries_a_point = [&](const std::vector<CellId>& g) {
+    flip(g);
+    bool buried = false;
+    for (CellId c : g)
+      for (VertexId w : dt.cell_v[c])
+        buried = buried || (w != inf && surface_fan_status(s, w, scratch) == FanStatus::none);
+    flip(g);
+    return buried;
+  };
+  std::vector<int> visits(n, 0);
+  while (!work.empty()) {
+    const VertexId v = *work.begin();
+    work.erase(work.begin());
+    if (++visits[v] > kMaxVisits) {
+      ++r.vertices_given_up;
+      continue;
+    }
+    std::vector<CellId> changed;
+    for (;;) {
+      const auto groups = star_groups(s, v);
+      if (groups.size() <= 2) break;
+      using Rank = std::tuple<bool, bool, std::size_t, CellId>;  // lower is preferred
+      int best = -1;
+      Rank best_rank{};
+      for (int g = 0; g < int(groups.size()); ++g) {
+        if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
+          continue;
+        const Rank rank{keep_points && buries_a_point(groups[g]), !s.outside[groups[g][0]],
+                        groups[g].size(), groups[g][0]};
+        if (best < 0 || rank < best_rank) best = g, best_rank = rank;
+      }
+      if (best < 0) break;
+      flip(groups[best]);
+      ++r.group_flips;
+      (s.outside[groups[best][0]] ? r.cells_to_outside : r.cells_to_inside) += groups[best].size();
+      changed.insert(changed.end(), groups[best].begin(), groups[best].end());
+    }
+    for (CellId c : changed)
+      for (VertexId w : dt.cell_v[c])
+        if (w != inf && surface_fan_status(s, w, scratch) == FanStatus::non_manifold) work.insert(w);
+  }
+  return r;
+}
+
+StarRepair3d repair_stars_3d(LabelState3d& s) {
+  StarRepair3d r = repair_stars_3d(s, true);
+  r += repair_stars_3d(s, false);
+  return r;
+}
+
+}  // namespace ishape
