@@ -58,7 +58,7 @@ add_library(ishape_label src/label/classify_bc0.cpp src/label/bc0_3d.cpp)
 target_link_libraries(ishape_label PUBLIC ishape_bc)
 
 # --- mesh: checks of any triangle mesh, sharing nothing with the reconstruction ------------------
-add_library(ishape_mesh src/mesh/mesh_topology.cpp src/mesh/mesh_geometry.cpp)
+add_library(ishape_mesh src/mesh/mesh_topology.cpp src/mesh/mesh_geometry.cpp src/mesh/surface_quality.cpp)
 target_link_libraries(ishape_mesh PUBLIC ishape_io PRIVATE ishape_synth CGAL::CGAL)
 target_precompile_headers(ishape_mesh PRIVATE src/mesh/cgal_mesh_pch.h)
 

@@ -21,3 +21,11 @@ if(ISHAPE_BUILD_BENCH)
   target_compile_definitions(ishape_bench_3d PRIVATE ISHAPE_DEFAULT_BENCH_MESH="${ISHAPE_DEFAULT_BENCH_MESH}")
   target_precompile_headers(ishape_bench_3d REUSE_FROM ishape_delaunay)
 endif()
+
+if(ISHAPE_BUILD_BENCH)
+  get_filename_component(ISHAPE_DEFAULT_BENCH_DATA "${PROJECT_SOURCE_DIR}/../shared/data/3d" ABSOLUTE)
+  add_executable(ishape_bench_surface_3d bench_surface_3d.cpp)
+  target_link_libraries(ishape_bench_surface_3d PRIVATE ishape_recon3d ishape_mesh ishape_synth CGAL::CGAL CGAL::TBB_support CLI11::CLI11)
+  target_compile_definitions(ishape_bench_surface_3d PRIVATE
+    ISHAPE_DEFAULT_BENCH_MESH="${ISHAPE_DEFAULT_BENCH_MESH}" ISHAPE_DEFAULT_BENCH_DATA="${ISHAPE_DEFAULT_BENCH_DATA}")
+endif()

@@ -10,9 +10,7 @@
 //                             on 1 thread and (suffix -2) on 2 threads
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <sys/wait.h>
 #include <tbb/global_control.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -34,56 +32,10 @@
 namespace {
 using namespace ishape;
 using bench::Clock;
+using bench::in_child;
+using bench::Measure;
 using bench::median;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-long peak_rss_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
-  return 0;
-}
-
-struct Measure {
-  std::map<std::string, double> seconds;  // "total" and stages
-  long peak = 0;
-};
-
-// Runs f in a child process; f fills the stage seconds.
-template <class F>
-Measure in_child(F f) {
-  int fd[2];
-  if (pipe(fd) != 0) std::abort();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    std::map<std::string, double> s = f();
-    std::string out = "peak " + std::to_string(peak_rss_bytes()) + "\n";
-    for (const auto& [k, v] : s) out += k + " " + std::to_string(v) + "\n";
-    if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
-    _exit(0);
-  }
-  close(fd[1]);
-  std::string text;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
-  close(fd[0]);
-  waitpid(pid, nullptr, 0);
-  Measure m;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = text.find('\n', pos);
-    const std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    const std::size_t sp = line.rfind(' ');
-    const std::string key = line.substr(0, sp);
-    if (key == "peak") m.peak = std::stol(line.substr(sp + 1));
-    else m.seconds[key] = std::stod(line.substr(sp + 1));
-  }
-  return m;
-}
 
 }  // namespace
 

@@ -20,12 +20,14 @@ add_executable(ishape_tests
   recon2d/pipeline_2d_test.cpp
   bc/bc0_3d_test.cpp
   label/classify_bc0_test.cpp
+  recon3d/recon3d_stages_test.cpp
   mesh/mesh_check_test.cpp
   e2e/shared_data_2d_test.cpp
   e2e/ground_truth_2d_test.cpp
-  e2e/cli_errors_test.cpp)
+  e2e/cli_errors_test.cpp
+  e2e/surface_3d_quality_test.cpp)
 target_link_libraries(ishape_tests PRIVATE
-  ishape_recon2d ishape_label ishape_mesh ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
+  ishape_recon2d ishape_recon3d ishape_label ishape_mesh ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
   GTest::gtest_main)
 add_dependencies(ishape_tests ishape)
 gtest_discover_tests(ishape_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

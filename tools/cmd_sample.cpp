@@ -32,7 +32,7 @@ int run_sample(const SampleOptions& o) {
   std::vector<Point3> out;
   if (o.vertices) {  // the mesh's own vertices: a random share, then noise
     if (m.vertices.size() < 4) throw InputError(o.mesh + ": fewer than 4 vertices");
-    out = synth::add_noise(synth::random_subset(m.vertices, o.keep, o.seed), o.noise, o.seed + 1);
+    out = synth::vertex_variant(m.vertices, o.keep, o.noise, o.seed);
   } else {
     out = with_file(o.mesh, [&] { return synth::sample_surface(m, o.count, o.nonuniform, o.noise, o.seed); });
   }

@@ -49,4 +49,9 @@ std::vector<Point3> add_noise(std::span<const Point3> points, double noise, std:
   return out;
 }
 
+std::vector<Point3> vertex_variant(std::span<const Point3> vertices, double keep, double noise,
+                                   std::uint64_t seed) {
+  return add_noise(random_subset(vertices, keep, seed), noise, seed + 1);
+}
+
 }  // namespace ishape::synth

@@ -74,8 +74,8 @@ TEST(CliErrors, BadInputsEndWithOneLineNamingTheFileAndNoOutput) {
 TEST(CliErrors, ThreeDimensionalBadInputs) {
   for (const char* cmd : {"bc0", "reconstruct"}) {
     SCOPED_TRACE(cmd);
-    // bc0 needs 4 points in 3D; reconstruct does not take 3D input yet.
-    const std::string out = dir() + (std::string(cmd) == "bc0" ? "/o.ply" : "/o.obj");
+    // Both need at least 4 points in 3D.
+    const std::string out = dir() + "/o.ply";
     std::filesystem::remove(out);
     const std::string three = file("three.xyz", "0 0 0\n1 0 0\n0 1 1\n");
     const Result r = run(std::string(cmd) + " " + three + " -o " + out);
@@ -112,6 +112,21 @@ TEST(CliErrors, ThreeDimensionalCommandsWork) {
   for (const char* ext : {".off", ".obj"}) EXPECT_EQ(run("bc0 " + pts + " -o " + dir() + "/bc" + ext + " -q").code, 0);
   r = run("inspect " + mesh + " --points " + pts + " --gt " + mesh + " --samples 100");
   EXPECT_EQ(r.code, 0);
+  // The surface of the samples, in every format, then judged by inspect: closed and manifold.
+  for (const char* ext : {".ply", ".off", ".obj"}) {
+    const std::string surf = dir() + "/surf" + ext;
+    r = run("reconstruct " + pts + " -o " + surf + " -q --report " + dir() + "/surf.json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(run("inspect " + surf + " -q --points " + pts + " --report " + dir() + "/insp.json").code, 0);
+    std::ifstream in(dir() + "/insp.json");
+    const std::string j((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(j.find("\"closed\": true"), std::string::npos) << ext << j;
+    EXPECT_NE(j.find("\"manifold\": true"), std::string::npos) << ext << j;
+  }
+  for (const char* stage : {"bc0", "holes", "segmentation", "inflating", "sculpturing", "connecting"})
+    EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after " + stage).code, 0) << stage;
+  EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after fairing").code, 2);
+  EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.svg -q").code, 2);
   const std::string holed = file("holed.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");
   EXPECT_EQ(run("inspect " + holed + " -q --report " + dir() + "/holed.json").code, 0);
   std::ifstream rep(dir() + "/holed.json");
@@ -145,6 +160,9 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
     std::ifstream in(p, std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), {});
   };
+  EXPECT_EQ(slurp(pa), slurp(pb));
+  EXPECT_EQ(run("reconstruct " + fa + " -o " + pa + " -q --threads 1").code, 0);
+  EXPECT_EQ(run("reconstruct " + fb + " -o " + pb + " -q --threads 2").code, 0);
   EXPECT_EQ(slurp(pa), slurp(pb));
   // 2D: a shuffled copy of a curve sample gives the same polygon file.
   std::string c2, d2;

@@ -1,0 +1,179 @@
+// ishape_bench_surface_3d: the 3D surface against CGAL's Advancing Front Surface Reconstruction
+// (the interpolating peer) on the same inputs in the same run, and the reconstruction's speed as a
+// ratio to CGAL's bare Delaunay construction.
+//
+//   ishape_bench_surface_3d [--data DIR]            comparison table (shared meshes, their 10% and
+//                                                   2% vertex subsets, the knot with 0.5% noise)
+//   ishape_bench_surface_3d --speed N [--repeat R]  N points sampled from the elephant
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "bench_util.h"
+#include "ishape/core/canonical_points.h"
+#include "ishape/core/huge_pages.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/io/read_mesh.h"
+#include "ishape/mesh/surface_quality.h"
+#include "ishape/recon3d/reconstruct3d.h"
+#include "ishape/synth/curves2d.h"
+#include "ishape/synth/surface_sample.h"
+#include "ishape/synth/vertex_variants.h"
+
+namespace {
+using namespace ishape;
+using bench::Clock;
+using bench::seconds_since;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+struct Row {
+  double seconds = 0;
+  SurfaceQuality q;
+};
+
+Row run_ishape(const PointSet& set, const MeshData* truth) {
+  Row r;
+  const auto t = Clock::now();
+  const FlatDt3 dt = delaunay_3d(set.points, 1);
+  StageTimer timer;
+  const Reconstruction3d rec = reconstruct_3d(dt, {}, timer);
+  r.seconds = seconds_since(t);
+  MeshData m;
+  m.vertices = set.points;
+  m.triangles = rec.faces;
+  r.q = surface_quality(m, set.points, truth);
+  return r;
+}
+
+Row run_afsr(const PointSet& set, const MeshData* truth) {
+  Row r;
+  std::vector<K::Point_3> pts;
+  for (const Point3& p : set.points) pts.emplace_back(p.x, p.y, p.z);
+  std::vector<std::array<std::size_t, 3>> facets;
+  const auto t = Clock::now();
+  CGAL::advancing_front_surface_reconstruction(pts.begin(), pts.end(), std::back_inserter(facets));
+  r.seconds = seconds_since(t);
+  MeshData m;
+  m.vertices = set.points;
+  for (const auto& f : facets) m.triangles.push_back({VertexId(f[0]), VertexId(f[1]), VertexId(f[2])});
+  r.q = surface_quality(m, set.points, truth);
+  return r;
+}
+
+void print_row(const std::string& name, const char* tool, const Row& r, bool full) {
+  const auto& t = r.q.topology;
+  std::printf("| %s | %s | %.3f | %s | %zu | %zu (%.1f%%) | %zu | %s |", name.c_str(), tool, r.seconds,
+              r.q.closed_manifold() ? "yes" : "no", t.boundary_edges, r.q.uninterpolated,
+              100.0 * double(r.q.uninterpolated) / double(std::max<std::size_t>(1, t.vertices_used + r.q.uninterpolated)),
+              t.components, t.genus ? std::to_string(*t.genus).c_str() : "-");
+  if (r.q.truth) std::printf(" %.4f |", r.q.truth->hausdorff_relative);
+  else std::printf(" - |");
+  if (r.q.truth && full) std::printf(" %.3f |\n", r.q.truth->recall);
+  else std::printf(" - |\n");
+}
+
+int compare(const std::string& dir) {
+  std::printf("| input | tool | seconds | closed manifold | boundary edges | uninterpolated | "
+              "components | genus | Hausdorff / diagonal | recall |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const char* model : {"knot", "elephant", "fandisk", "triceratops"}) {
+    const std::string path = dir + "/" + model + ".off";
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "ishape_bench_surface_3d: %s: missing, skipped\n", path.c_str());
+      continue;
+    }
+    const MeshData truth = read_mesh_file(path, true);
+    struct Case {
+      std::string name;
+      std::vector<Point3> points;
+      bool full;
+    };
+    std::vector<Case> cases{{model, truth.vertices, true},
+                            {std::string(model) + " 10%", synth::vertex_variant(truth.vertices, 0.10, 0, 1), false},
+                            {std::string(model) + " 2%", synth::vertex_variant(truth.vertices, 0.02, 0, 1), false}};
+    if (std::string(model) == "knot")
+      cases.push_back({"knot noise 0.5%", synth::vertex_variant(truth.vertices, 1, 0.005, 1), false});
+    for (const Case& c : cases) {
+      const PointSet set = canonicalize(c.points, 3);
+      print_row(c.name, "ishape", run_ishape(set, &truth), c.full);
+      print_row(c.name, "CGAL AFSR", run_afsr(set, &truth), c.full);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+int speed(std::size_t n, int repeat) {
+  const MeshData mesh = read_mesh_file(ISHAPE_DEFAULT_BENCH_MESH, true);
+  std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
+  std::uint64_t state = 3;
+  for (std::size_t i = raw.size(); i > 1; --i)
+    std::swap(raw[i - 1], raw[std::size_t(synth::uniform01(state) * double(i))]);
+  std::vector<K::Point_3> cgal_pts;
+  for (const Point3& p : raw) cgal_pts.emplace_back(p.x, p.y, p.z);
+  std::printf("points: %zu sampled from %s, repetitions: %d, 1 thread\n", raw.size(),
+              ISHAPE_DEFAULT_BENCH_MESH, repeat);
+  std::vector<bench::Measure> bare, ours;
+  for (int r = 0; r < repeat; ++r) {
+    bare.push_back(bench::in_child([&] {
+      const auto t = Clock::now();
+      CGAL::Delaunay_triangulation_3<K> dt(cgal_pts.begin(), cgal_pts.end());
+      return std::map<std::string, double>{{"total", seconds_since(t)}};
+    }));
+    ours.push_back(bench::in_child([&] {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+      StageTimer timer;
+      const auto t = Clock::now();
+      timer.start("canonical");
+      const PointSet set = canonicalize(raw, 3);
+      timer.start("delaunay");
+      const FlatDt3 dt = delaunay_3d(set.points, 1);
+      const Reconstruction3d rec = reconstruct_3d(dt, {}, timer);
+      std::map<std::string, double> s{{"total", seconds_since(t)}};
+      for (const auto& [k, v] : timer.seconds()) s[k] = v;
+      s["faces"] = double(rec.faces.size());
+      s["uninterpolated"] = double(rec.off_surface.size());
+      return s;
+    }));
+  }
+  auto med = [](const std::vector<bench::Measure>& runs, const std::string& key) {
+    std::vector<double> v;
+    for (const auto& m : runs) v.push_back(m.seconds.count(key) ? m.seconds.at(key) : 0.0);
+    return bench::median(v);
+  };
+  const double b = med(bare, "total"), o = med(ours, "total");
+  std::printf("CGAL Delaunay_triangulation_3: %.3f s\nishape reconstruct (canonical + Delaunay + all "
+              "stages): %.3f s, ratio %.2f (target <= 3)\n", b, o, o / b);
+  for (const char* st : {"canonical", "delaunay", "bc0", "holes", "segmentation", "inflating",
+                         "sculpturing", "connecting", "extract"})
+    std::printf("  %-13s %.3f s  (%.2f of bare Delaunay)\n", st, med(ours, st), med(ours, st) / b);
+  std::printf("faces %.0f, uninterpolated %.0f, peak %.0f bytes/point (CGAL alone %.0f)\n",
+              med(ours, "faces"), med(ours, "uninterpolated"), double(ours[0].peak) / double(n),
+              double(bare[0].peak) / double(n));
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  ishape::restart_with_huge_pages(argv);
+  CLI::App app{"ishape_bench_surface_3d: the 3D surface vs CGAL Advancing Front, and its speed"};
+  std::string dir = ISHAPE_DEFAULT_BENCH_DATA;
+  std::size_t n = 0;
+  int repeat = 3;
+  app.add_option("--data", dir, "directory with knot.off, elephant.off, fandisk.off, triceratops.off");
+  app.add_option("--speed", n, "time the reconstruction of this many sampled points instead")
+      ->check(CLI::Range(1000, 100000000));
+  app.add_option("--repeat", repeat, "repetitions for --speed (medians)")->check(CLI::Range(1, 50));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return n ? speed(n, repeat) : compare(dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ishape_bench_surface_3d: %s\n", e.what());
+    return 1;
+  }
+}

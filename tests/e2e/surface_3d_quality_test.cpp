@@ -1,0 +1,174 @@
+// The quality bars of the 3D surface (issue 4; ALGORITHMS.md §5) on the shared meshes' vertex sets,
+// their 10% and 2% random subsets and the knot with 0.5% noise, judged by the mesh checkers alone
+// (ishape_mesh: nothing shared with the reconstruction). Each failure names the bar and by how
+// much. Bars this version does not reach yet are listed in kShortfalls with the measured value:
+// they are reported on every run and must not get worse (docs/decisions-3d-surface.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "dt3_util.h"
+#include "ishape/core/canonical_points.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/io/read_mesh.h"
+#include "ishape/mesh/surface_quality.h"
+#include "ishape/recon3d/reconstruct3d.h"
+#include "ishape/synth/vertex_variants.h"
+
+namespace ishape {
+
+namespace {
+struct Case {
+  const char* model;
+  double keep, noise;
+  const char* label;
+};
+
+// A bar not met at this version: its measured value (the test fails if it gets worse).
+struct Shortfall {
+  const char* label;
+  const char* bar;
+  double measured;
+};
+constexpr Shortfall kShortfalls[] = {
+    {"elephant", "hausdorff", 0.0123},     // Advancing Front: 0.0161
+    {"triceratops", "hausdorff", 0.0197},  // Advancing Front: 0.0287
+    {"triceratops", "recall", 0.434},      // of a 0.62 Delaunay ceiling (bar 0.85 x 0.62 = 0.53)
+    {"knot 2%", "uninterpolated", 0.048},
+    {"elephant 2%", "uninterpolated", 0.036},
+    {"elephant 2%", "components", 2},
+};
+
+const Shortfall* shortfall(const std::string& label, const std::string& bar) {
+  for (const Shortfall& s : kShortfalls)
+    if (label == s.label && bar == s.bar) return &s;
+  return nullptr;
+}
+
+// "value <= bar" (or >= with higher_is_better), unless a known shortfall, which must not worsen.
+void check_bar(const std::string& label, const std::string& bar, double value, double limit,
+               bool higher_is_better = false) {
+  const bool ok = higher_is_better ? value >= limit : value <= limit;
+  if (ok) return;
+  if (const Shortfall* s = shortfall(label, bar)) {
+    std::printf("BAR NOT MET (known) %s: %s = %.4g, bar %.4g\n", label.c_str(), bar.c_str(), value, limit);
+    const double slack = 1e-3 + 0.02 * std::abs(s->measured);
+    if (higher_is_better)
+      EXPECT_GE(value, s->measured - slack) << label << ": " << bar << " got worse than " << s->measured;
+    else
+      EXPECT_LE(value, s->measured + slack) << label << ": " << bar << " got worse than " << s->measured;
+    return;
+  }
+  ADD_FAILURE() << label << ": bar '" << bar << "' failed: " << value << (higher_is_better ? " < " : " > ")
+                << limit << " (by " << std::abs(value - limit) << ")";
+}
+
+// Share of ground-truth triangles that are Delaunay triangles of the points: the ceiling of any
+// surface made of Delaunay triangles.
+double delaunay_share(const FlatDt3& dt, const MeshData& truth) {
+  std::set<std::array<Point3, 3>, bool (*)(const std::array<Point3, 3>&, const std::array<Point3, 3>&)>
+      tris([](const std::array<Point3, 3>& a, const std::array<Point3, 3>& b) {
+        for (int i = 0; i < 3; ++i) {
+          if (lex_less(a[i], b[i])) return true;
+          if (lex_less(b[i], a[i])) return false;
+        }
+        return false;
+      });
+  auto key = [](std::array<Point3, 3> k) {
+    std::sort(k.begin(), k.end(), [](const Point3& a, const Point3& b) { return lex_less(a, b); });
+    return k;
+  };
+  for (const auto& v : dt.tri_v) tris.insert(key({dt.points[v[0]], dt.points[v[1]], dt.points[v[2]]}));
+  std::size_t hit = 0;
+  for (const auto& f : truth.triangles)
+    hit += tris.count(key({truth.vertices[f[0]], truth.vertices[f[1]], truth.vertices[f[2]]}));
+  return double(hit) / double(truth.triangles.size());
+}
+
+class Surface3dQuality : public ::testing::TestWithParam<Case> {};
+}  // namespace
+
+TEST_P(Surface3dQuality, MeetsTheBars) {
+  const Case c = GetParam();
+  const std::string dir = test::shared_data_dir();
+  const std::string path = dir + "/3d/" + c.model + ".off";
+  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const bool full = c.keep == 1 && c.noise == 0;
+  const PointSet set = canonicalize(synth::vertex_variant(truth.vertices, c.keep, c.noise, 1), 3);
+  const FlatDt3 dt = delaunay_3d(set.points, 1);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(dt, {}, timer);
+  MeshData mesh;
+  mesh.vertices = set.points;
+  mesh.triangles = r.faces;
+  const SurfaceQuality q = surface_quality(mesh, set.points, full ? &truth : nullptr, 30000);
+  const std::string label = c.label;
+  const auto& t = q.topology;
+  std::printf("%s: %zu faces, %zu component(s), genus %s, %zu uninterpolated of %zu\n", c.label,
+              t.faces, t.components, t.genus ? std::to_string(*t.genus).c_str() : "-",
+              q.uninterpolated, set.points.size());
+
+  // Every input: closed, edge- and vertex-manifold, oriented, no self-intersection.
+  EXPECT_TRUE(t.closed) << label << ": " << t.boundary_edges << " boundary edges";
+  EXPECT_EQ(t.non_manifold_edges, 0u) << label;
+  EXPECT_EQ(t.non_manifold_vertices, 0u) << label;
+  EXPECT_TRUE(t.consistently_oriented) << label;
+  EXPECT_EQ(q.self_intersecting_pairs, 0u) << label;
+  EXPECT_EQ(r.non_manifold_vertices, 0u) << label << " (the labels' own count)";
+  if (c.noise > 0) return;  // the noisy knot: closed manifold only (uninterpolated reported above)
+
+  const double un = double(q.uninterpolated) / double(set.points.size());
+  check_bar(label, "components", double(t.components), 1);
+  if (!full) {
+    check_bar(label, "uninterpolated", un, 0.02);
+    return;
+  }
+  const MeshTopology gt = mesh_topology(truth);
+  ASSERT_TRUE(gt.genus.has_value());
+  check_bar(label, "genus difference", std::abs(double(t.genus.value_or(-1000) - *gt.genus)), 0);
+  check_bar(label, "uninterpolated", un, 0.005);
+  check_bar(label, "hausdorff", q.truth->hausdorff_relative, 0.01);
+  const double ceiling = delaunay_share(dt, truth);
+  std::printf("%s: recall %.3f, Delaunay ceiling %.3f, Hausdorff %.4f\n", c.label, q.truth->recall,
+              ceiling, q.truth->hausdorff_relative);
+  check_bar(label, "recall", q.truth->recall, 0.85 * ceiling, true);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SharedMeshes, Surface3dQuality,
+    ::testing::Values(Case{"knot", 1, 0, "knot"}, Case{"elephant", 1, 0, "elephant"},
+                      Case{"fandisk", 1, 0, "fandisk"}, Case{"triceratops", 1, 0, "triceratops"},
+                      Case{"knot", 0.1, 0, "knot 10%"}, Case{"elephant", 0.1, 0, "elephant 10%"},
+                      Case{"fandisk", 0.1, 0, "fandisk 10%"}, Case{"triceratops", 0.1, 0, "triceratops 10%"},
+                      Case{"knot", 0.02, 0, "knot 2%"}, Case{"elephant", 0.02, 0, "elephant 2%"},
+                      Case{"fandisk", 0.02, 0, "fandisk 2%"}, Case{"triceratops", 0.02, 0, "triceratops 2%"},
+                      Case{"knot", 1, 0.005, "knot noise 0.5%"}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string n = info.param.label;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+// The surface is a function of the point set: shuffled input and 2 threads give the same faces.
+TEST(Surface3dQuality, SameSurfaceForShuffledInputAndTwoThreads) {
+  const std::string dir = test::shared_data_dir();
+  const std::string path = dir + "/3d/elephant.off";
+  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  std::vector<Point3> p = read_mesh_file(path, false).vertices;
+  auto run = [](std::vector<Point3> raw, int threads) {
+    const PointSet set = canonicalize(std::move(raw), 3);
+    StageTimer timer;
+    return reconstruct_3d(delaunay_3d(set.points, threads), {}, timer).faces;
+  };
+  const auto one = run(p, 1);
+  std::reverse(p.begin(), p.end());
+  std::swap(p[0], p[p.size() / 2]);
+  EXPECT_EQ(run(p, 2), one);
+}
+
+}  // namespace ishape

@@ -1,0 +1,196 @@
+// The 3D surface stages on tiny configurations whose answer is known by hand: fan status, flood,
+// outward faces, the minimum-cut cover of one hull-hole, repair of a pinched vertex, joining two
+// pieces, exposing a buried point, and the whole pipeline on points in convex position.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "ishape/core/canonical_points.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/recon3d/connect_components3d.h"
+#include "ishape/recon3d/expose_vertices3d.h"
+#include "ishape/recon3d/extract_surface.h"
+#include "ishape/recon3d/hole_cover3d.h"
+#include "ishape/recon3d/inflate3d.h"
+#include "ishape/recon3d/label_state3d.h"
+#include "ishape/recon3d/reconstruct3d.h"
+#include "ishape/recon3d/star_repair3d.h"
+#include "ishape/synth/curves2d.h"
+
+namespace ishape {
+
+namespace {
+FlatDt3 triangulate(std::vector<Point3> raw) {
+  return delaunay_3d(canonicalize(std::move(raw), 3).points, 1);
+}
+
+// Points on a sphere (all in convex position) plus, optionally, its centre.
+std::vector<Point3> sphere(int n, bool centre, std::uint64_t seed = 7) {
+  std::vector<Point3> p;
+  for (int i = 0; i < n; ++i) {
+    const double u = synth::uniform01(seed) * 2 - 1, a = synth::uniform01(seed) * 6.283185307179586;
+    const double s = std::sqrt(1 - u * u);
+    p.push_back({s * std::cos(a), s * std::sin(a), u});
+  }
+  if (centre) p.push_back({0, 0, 0});
+  return p;
+}
+
+std::size_t count_status(const LabelState3d& s, FanStatus want) {
+  std::vector<std::array<VertexId, 2>> scratch;
+  std::size_t k = 0;
+  for (VertexId v = 0; v < s.dt->num_vertices(); ++v) k += surface_fan_status(s, v, scratch) == want;
+  return k;
+}
+
+LabelState3d all_finite_inside(const FlatDt3& dt) {
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 0)};
+  for (CellId c = 0; c < dt.num_cells(); ++c) s.outside[c] = dt.is_infinite(c);
+  return s;
+}
+
+// Signed volume sign of (a, b, c, d): > 0 when d is on the side the normal of abc points away from.
+double orient(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  return ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx);
+}
+}  // namespace
+
+TEST(Recon3dStages, ConvexHullIsOneFanAtEveryVertexAndFacesPointOutward) {
+  const FlatDt3 dt = triangulate(sphere(60, true));
+  const LabelState3d s = all_finite_inside(dt);
+  EXPECT_EQ(count_status(s, FanStatus::one_fan), 60u);      // the sphere points
+  EXPECT_EQ(count_status(s, FanStatus::none), 1u);          // the centre
+  const auto faces = extract_surface(s);
+  EXPECT_EQ(faces.size(), 2 * 60 - 4u);                     // a triangulated sphere: F = 2V - 4
+  const Point3 centre{0, 0, 0};
+  for (const auto& f : faces) {
+    EXPECT_LT(orient(dt.points[f[0]], dt.points[f[1]], dt.points[f[2]], centre), 0)
+        << "face " << f[0] << " " << f[1] << " " << f[2] << " points inward";
+    EXPECT_LT(f[0], f[1]);
+    EXPECT_LT(f[0], f[2]);  // starts at its smallest vertex
+  }
+}
+
+TEST(Recon3dStages, PinchedVertexIsNotOneFan) {
+  // Two inside cells meeting only at one vertex.
+  const FlatDt3 dt = triangulate(sphere(80, true, 3));
+  const VertexId centre = [&] {
+    for (VertexId v = 0; v < dt.num_vertices(); ++v)
+      if (dt.points[v] == Point3{0, 0, 0}) return v;
+    return kNone;
+  }();
+  const auto around = dt.cells_around(centre);
+  CellId a = around[0], b = kNone;
+  for (CellId c : around) {
+    int shared = 0;
+    for (VertexId x : dt.cell_v[c])
+      for (VertexId y : dt.cell_v[a]) shared += x == y;
+    if (shared == 1) b = c;
+  }
+  ASSERT_NE(b, kNone);
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+  s.outside[a] = s.outside[b] = 0;
+  std::vector<std::array<VertexId, 2>> scratch;
+  EXPECT_EQ(surface_fan_status(s, centre, scratch), FanStatus::non_manifold);
+  // Star repair changes one group (never the infinite side): afterwards every vertex is manifold.
+  const StarRepair3d r = repair_stars_3d(s);
+  EXPECT_GT(r.group_flips, 0u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+}
+
+TEST(Recon3dStages, InflatingRemovesNonManifoldVertices) {
+  const FlatDt3 dt = triangulate(sphere(80, true, 5));
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+  // Every third finite cell inside: many pinches and non-manifold edges.
+  for (CellId c = 0; c < dt.num_cells(); c += 3)
+    if (!dt.is_infinite(c)) s.outside[c] = 0;
+  ASSERT_GT(count_status(s, FanStatus::non_manifold), 0u);
+  const Inflation3d r = inflate_3d(s);
+  EXPECT_GT(r.moves, 0u);
+  EXPECT_EQ(r.non_manifold_after, 0u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+}
+
+TEST(Recon3dStages, FloodStopsAtWallsAndMinCutClosesOneHullHole) {
+  const FlatDt3 dt = triangulate(sphere(50, true, 11));
+  // Walls: the hull triangles; everything finite is inside.
+  std::vector<std::uint8_t> wall(dt.num_triangles(), 0);
+  std::vector<TriangleId> hull;
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
+    if (dt.is_infinite(dt.tri_c[t][0]) || dt.is_infinite(dt.tri_c[t][1])) wall[t] = 1, hull.push_back(t);
+  std::vector<std::uint32_t> depth;
+  auto outside = flood_outside(dt, wall, &depth);
+  for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(outside[c], dt.is_infinite(c) ? 1 : 0);
+  // Open one hull triangle: the flood leaks into every cell, the cover closes exactly that hole.
+  const TriangleId hole = hull[hull.size() / 2];
+  wall[hole] = 0;
+  outside = flood_outside(dt, wall, &depth);
+  for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(outside[c], 1);
+  const HoleCover3d cover = cover_holes_min_cut(dt, wall);
+  ASSERT_EQ(cover.added.size(), 1u);
+  EXPECT_EQ(cover.added[0], hole);
+  outside = flood_outside(dt, wall);
+  for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(outside[c], dt.is_infinite(c) ? 1 : 0);
+}
+
+TEST(Recon3dStages, TwoSeparatePiecesAreJoined) {
+  std::vector<Point3> p = sphere(40, false, 13);
+  for (Point3 q : sphere(40, false, 17)) p.push_back({q.x + 3, q.y, q.z});
+  const FlatDt3 dt = triangulate(p);
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+  // Inside: the cells whose vertices all lie on one of the two spheres.
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (dt.is_infinite(c)) continue;
+    int left = 0;
+    for (VertexId v : dt.cell_v[c]) left += dt.points[v].x < 1.5;
+    if (left == 0 || left == 4) s.outside[c] = 0;
+  }
+  std::uint32_t count = 0;
+  label_regions(s, 0, count);
+  ASSERT_EQ(count, 2u);
+  const Connection3d r = connect_pieces_3d(s, 0, [](LabelState3d& x) { repair_stars_3d(x); });
+  label_regions(s, 0, count);
+  EXPECT_EQ(count, 1u);
+  EXPECT_EQ(r.bridges, 1u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+}
+
+TEST(Recon3dStages, BuriedPointUnderOneCellIsExposed) {
+  const FlatDt3 dt = triangulate(sphere(30, true, 19));
+  LabelState3d s = all_finite_inside(dt);
+  ASSERT_EQ(count_status(s, FanStatus::none), 1u);  // the centre is buried
+  // Carve all but the cells around the centre... then only one layer stands between it and the
+  // outside: every hull-adjacent cell has its hull facet opposite the centre.
+  EXPECT_EQ(expose_buried_vertices(s), 1u);
+  EXPECT_EQ(count_status(s, FanStatus::none), 0u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+}
+
+TEST(Recon3dStages, EvenlySpacedPointsOnASphereGiveTheirHull) {
+  std::vector<Point3> p;  // a Fibonacci lattice: even spacing, all points in convex position
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(1 - z * z), a = 2.399963229728653 * i;
+    p.push_back({r * std::cos(a), r * std::sin(a), z});
+  }
+  const FlatDt3 dt = triangulate(p);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(dt, {}, timer);
+  std::set<std::array<VertexId, 3>> hull;
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
+    if (dt.is_infinite(dt.tri_c[t][0]) || dt.is_infinite(dt.tri_c[t][1])) hull.insert(dt.tri_v[t]);
+  std::size_t in_hull = 0;
+  for (auto f : r.faces) {
+    std::sort(f.begin(), f.end());
+    in_hull += hull.count(f);
+  }
+  EXPECT_EQ(in_hull, hull.size());
+  EXPECT_EQ(r.faces.size(), hull.size());
+  EXPECT_TRUE(r.off_surface.empty());
+}
+
+}  // namespace ishape
