@@ -5,6 +5,7 @@
 #include <queue>
 
 #include "ishape/recon3d/geometry3d.h"
+#include "ishape/recon3d/star_repair3d.h"
 
 namespace ishape {
 
@@ -40,103 +41,182 @@ double longest_edge(const FlatDt3& dt, CellId c) {
   return best;
 }
 
-// The cheapest chain of finite cells of the other label from the cells touching `piece` to a cell
-// touching another region; empty when there is none.
-std::vector<CellId> cheapest_bridge(const LabelState3d& s, std::uint8_t outside,
-                                    const std::vector<std::uint32_t>& region, std::uint32_t piece) {
-  const FlatDt3& dt = *s.dt;
-  auto usable = [&](CellId c) { return s.outside[c] != outside && !dt.is_infinite(c); };
-  auto touches = [&](CellId c, bool other) {
-    for (CellId d : dt.cell_n[c])
-      if (region[d] != kNone && (region[d] == piece) != other) return true;
-    return false;
-  };
-  std::vector<double> dist(dt.num_cells(), INFINITY);
-  std::vector<CellId> from(dt.num_cells(), kNone);
-  using Entry = std::pair<double, CellId>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  for (CellId c = 0; c < dt.num_cells(); ++c)
-    if (usable(c) && touches(c, false)) dist[c] = longest_edge(dt, c), heap.push({dist[c], c});
-  while (!heap.empty()) {
-    const auto [d, c] = heap.top();
-    heap.pop();
-    if (d != dist[c]) continue;
-    if (touches(c, true)) {
-      std::vector<CellId> chain;
-      for (CellId x = c; x != kNone; x = from[x]) chain.push_back(x);
-      return chain;
+class Joiner {
+ public:
+  Joiner(LabelState3d& s, std::uint8_t label) : s_(s), dt_(*s.dt), label_(label) {
+    std::uint32_t count = 0;
+    region_ = label_regions(s, label, count);
+    parent_.resize(count);
+    members_.resize(count);
+    main_.assign(count, 0);
+    for (std::uint32_t k = 0; k < count; ++k) parent_[k] = k;
+    for (CellId c = 0; c < dt_.num_cells(); ++c) {
+      if (region_[c] == kNone) continue;
+      members_[region_[c]].push_back(c);
+      if (label && dt_.is_infinite(c)) main_[region_[c]] = 1;
     }
-    for (CellId m : dt.cell_n[c]) {
-      if (!usable(m)) continue;
-      const double md = d + longest_edge(dt, m);
-      if (md < dist[m] || (md == dist[m] && c < from[m])) dist[m] = md, from[m] = c, heap.push({md, m});
-    }
+    dist_.assign(dt_.num_cells(), INFINITY);
+    from_.assign(dt_.num_cells(), kNone);
   }
-  return {};
-}
-}  // namespace
 
-Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside,
-                               const std::function<void(LabelState3d&)>& repair) {
-  const FlatDt3& dt = *s.dt;
-  const CellId nc = dt.num_cells();
-  Connection3d r;
-  std::uint32_t count = 0;
-  std::vector<std::uint32_t> region = label_regions(s, outside, count);
-  // Pieces to join: for the outside only the regions without an infinite cell.
-  auto pieces_of = [&](const std::vector<std::uint32_t>& reg, std::uint32_t k) {
-    std::vector<std::size_t> size(k, 0);
-    std::vector<CellId> first(k, kNone);
-    std::vector<std::uint8_t> main(k, 0);
-    for (CellId c = 0; c < nc; ++c) {
-      if (reg[c] == kNone) continue;
-      ++size[reg[c]];
-      if (first[reg[c]] == kNone) first[reg[c]] = c;
-      if (outside && dt.is_infinite(c)) main[reg[c]] = 1;
+  Connection3d run() {
+    Connection3d r;
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t k = 0; k < parent_.size(); ++k)
+      if (!main_[k]) order.push_back(k);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return members_[a].size() != members_[b].size() ? members_[a].size() < members_[b].size()
+                                                       : members_[a][0] < members_[b][0];
+    });
+    // Inside: n regions need n - 1 bridges; outside: every cavity needs one.
+    std::size_t needed = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() - 1 : 0);
+    r.pieces_before = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() : 0);
+    for (std::uint32_t piece : order) {
+      if (needed == 0) break;
+      if (find(piece) != piece) continue;  // already part of a bigger region
+      if (join(piece, r)) --needed;
     }
-    return std::make_tuple(size, first, main);
-  };
-  auto piece_count = [&](const std::vector<std::uint32_t>& reg, std::uint32_t k) {
-    const auto [size, first, main] = pieces_of(reg, k);
-    std::size_t p = 0;
-    for (std::uint32_t i = 0; i < k; ++i) p += !main[i];
-    return outside ? p : (k > 1 ? k : 0);
-  };
-  r.pieces_before = r.pieces_after = piece_count(region, count);
-  std::vector<CellId> given_up;  // smallest cells of pieces that could not be joined
-  for (std::size_t round = 0; r.pieces_after > 0 && round < 4 * r.pieces_before + 8; ++round) {
-    const auto [size, first, main] = pieces_of(region, count);
-    std::uint32_t piece = kNone;
-    for (std::uint32_t k = 0; k < count; ++k) {
-      if (main[k] || std::find(given_up.begin(), given_up.end(), first[k]) != given_up.end()) continue;
-      if (piece == kNone || size[k] < size[piece]) piece = k;
+    std::uint32_t count = 0;
+    const auto region = label_regions(s_, label_, count);
+    std::size_t cavities = 0;
+    if (label_) {
+      std::vector<std::uint8_t> main(count, 0);
+      for (CellId c = 0; c < dt_.num_cells(); ++c)
+        if (region[c] != kNone && dt_.is_infinite(c)) main[region[c]] = 1;
+      for (auto m : main) cavities += !m;
     }
-    if (piece == kNone) break;
-    const std::vector<CellId> chain = cheapest_bridge(s, outside, region, piece);
-    if (chain.empty()) {
-      given_up.push_back(first[piece]);
-      continue;
+    r.pieces_after = label_ ? cavities : (count > 1 ? count : 0);
+    return r;
+  }
+
+ private:
+  std::uint32_t find(std::uint32_t k) {
+    while (parent_[k] != k) k = parent_[k] = parent_[parent_[k]];
+    return k;
+  }
+  std::uint32_t region_of(CellId c) {
+    return s_.outside[c] == label_ && region_[c] != kNone ? find(region_[c]) : kNone;
+  }
+
+  // The cheapest chain of finite cells of the other label from `piece` to another region.
+  std::vector<CellId> bridge(std::uint32_t piece) {
+    auto usable = [&](CellId c) { return s_.outside[c] != label_ && !dt_.is_infinite(c); };
+    auto touches_other = [&](CellId c) {
+      for (CellId d : dt_.cell_n[c]) {
+        const std::uint32_t k = region_of(d);
+        if (k != kNone && k != piece) return true;
+      }
+      return false;
+    };
+    using Entry = std::pair<double, CellId>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+    std::vector<CellId> touched;
+    auto relax = [&](CellId c, double d, CellId via) {
+      if (d < dist_[c] || (d == dist_[c] && via < from_[c])) {
+        if (dist_[c] == INFINITY) touched.push_back(c);
+        dist_[c] = d, from_[c] = via, heap.push({d, c});
+      }
+    };
+    for (CellId m : members_[piece]) {
+      if (region_of(m) != piece) continue;
+      for (CellId c : dt_.cell_n[m])
+        if (usable(c)) relax(c, longest_edge(dt_, c), kNone);
     }
-    const std::vector<std::uint8_t> before = s.outside;
-    for (CellId c : chain) s.outside[c] = outside;
-    repair(s);
-    std::uint32_t now = 0;
-    std::vector<std::uint32_t> next = label_regions(s, outside, now);
-    const std::size_t left = piece_count(next, now);
-    if (left >= r.pieces_after) {
-      s.outside = before;
-      given_up.push_back(first[piece]);
+    std::vector<CellId> chain;
+    while (!heap.empty()) {
+      const auto [d, c] = heap.top();
+      heap.pop();
+      if (d != dist_[c]) continue;
+      if (touches_other(c)) {
+        for (CellId x = c; x != kNone; x = from_[x]) chain.push_back(x);
+        break;
+      }
+      for (CellId m : dt_.cell_n[c])
+        if (usable(m)) relax(m, d + longest_edge(dt_, m), c);
+    }
+    for (CellId c : touched) dist_[c] = INFINITY, from_[c] = kNone;
+    return chain;
+  }
+
+  // The region other than `piece` reached from the piece through cells of the label, or kNone.
+  std::uint32_t reached_region(std::uint32_t piece) {
+    std::vector<CellId> stack, seen;
+    for (CellId m : members_[piece])
+      if (s_.outside[m] == label_) stack.push_back(m), seen.push_back(m);
+    std::sort(seen.begin(), seen.end());
+    std::uint32_t found = kNone;
+    auto visited = [&](CellId c) { return std::binary_search(seen.begin(), seen.end(), c); };
+    std::vector<CellId> extra;  // cells reached beyond the piece's members
+    while (!stack.empty() && found == kNone) {
+      const CellId c = stack.back();
+      stack.pop_back();
+      for (CellId d : dt_.cell_n[c]) {
+        if (s_.outside[d] != label_) continue;
+        const std::uint32_t k = region_of(d);
+        if (k != kNone && k != piece) {
+          found = k;
+          break;
+        }
+        if (visited(d) || std::find(extra.begin(), extra.end(), d) != extra.end()) continue;
+        extra.push_back(d);
+        stack.push_back(d);
+      }
+    }
+    return found;
+  }
+
+  bool join(std::uint32_t piece, Connection3d& r) {
+    const std::vector<CellId> chain = bridge(piece);
+    if (chain.empty()) return false;
+    std::vector<std::pair<CellId, std::uint8_t>> log;  // (cell, label before), to undo
+    std::vector<VertexId> around;
+    for (CellId c : chain) {
+      log.push_back({c, s_.outside[c]});
+      s_.outside[c] = label_;
+      for (VertexId v : dt_.cell_v[c]) around.push_back(v);
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    const StarRepair3d fix = repair_stars_3d_around(s_, around);
+    // The repair logs the cells it flipped: one flipped an odd number of times has changed.
+    std::vector<CellId> flipped(fix.changed);
+    std::sort(flipped.begin(), flipped.end());
+    const std::uint32_t target = reached_region(piece);
+    if (target == kNone) {
+      for (std::size_t i = 0; i < flipped.size();) {  // revert the repair: cells flipped odd times
+        std::size_t j = i;
+        while (j < flipped.size() && flipped[j] == flipped[i]) ++j;
+        if ((j - i) % 2 == 1) s_.outside[flipped[i]] = !s_.outside[flipped[i]];
+        i = j;
+      }
+      for (auto it = log.rbegin(); it != log.rend(); ++it) s_.outside[it->first] = it->second;
       ++r.refused;
-      continue;
+      return false;
     }
+    parent_[piece] = target;
+    for (CellId c : chain) members_[target].push_back(c), region_[c] = target;
+    for (CellId c : flipped)
+      if (s_.outside[c] == label_ && region_[c] == kNone) members_[target].push_back(c), region_[c] = target;
+    members_[target].insert(members_[target].end(), members_[piece].begin(), members_[piece].end());
+    std::vector<CellId>().swap(members_[piece]);
     ++r.bridges;
     r.bridge_cells += chain.size();
-    region.swap(next);
-    count = now;
-    r.pieces_after = left;
-    given_up.clear();
+    return true;
   }
-  return r;
+
+  LabelState3d& s_;
+  const FlatDt3& dt_;
+  std::uint8_t label_;
+  std::vector<std::uint32_t> region_, parent_;
+  std::vector<std::vector<CellId>> members_;
+  std::vector<std::uint8_t> main_;
+  std::vector<double> dist_;
+  std::vector<CellId> from_;
+};
+}  // namespace
+
+Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside) {
+  return Joiner(s, outside).run();
 }
 
 }  // namespace ishape

@@ -62,9 +62,8 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   r.repair_after_sculpturing = repair_stars_3d(s);  // membranes without a legal choice
   if (stop_here(Stage3d::sculpturing) || !o.connect) return finish();
   timer.start("connecting");
-  const auto repair = [](LabelState3d& x) { repair_stars_3d(x); };
-  r.inside_pieces = connect_pieces_3d(s, 0, repair);
-  r.cavities = connect_pieces_3d(s, 1, repair);
+  r.inside_pieces = connect_pieces_3d(s, 0);
+  r.cavities = connect_pieces_3d(s, 1);
   r.exposed = expose_buried_vertices(s);
   return finish();
 }

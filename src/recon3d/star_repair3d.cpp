@@ -1,13 +1,14 @@
 #include "ishape/recon3d/star_repair3d.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <tuple>
 
 namespace ishape {
 
 namespace {
-constexpr int kMaxVisits = 20;
+constexpr int kMaxVisits = 20, kPatientVisits = 4;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
 // each group sorted.
@@ -50,17 +51,23 @@ StarRepair3d& StarRepair3d::operator+=(const StarRepair3d& o) {
   cells_to_outside += o.cells_to_outside;
   cells_to_inside += o.cells_to_inside;
   vertices_given_up = o.vertices_given_up;  // what the last pass left
+  changed.insert(changed.end(), o.changed.begin(), o.changed.end());
   return *this;
 }
 
-StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points) {
+StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const VertexId> seeds,
+                             bool all_vertices) {
   const FlatDt3& dt = *s.dt;
   const VertexId n = dt.num_vertices(), inf = dt.infinite_vertex();
   StarRepair3d r;
   std::vector<std::array<VertexId, 2>> scratch;
   std::set<VertexId> work;
-  for (VertexId v = 0; v < n; ++v)
-    if (surface_fan_status(s, v, scratch) == FanStatus::non_manifold) work.insert(v);
+  auto consider = [&](VertexId v) {
+    if (v != inf && surface_fan_status(s, v, scratch) == FanStatus::non_manifold) work.insert(v);
+  };
+  if (all_vertices)
+    for (VertexId v = 0; v < n; ++v) consider(v);
+  for (VertexId v : seeds) consider(v);
   r.non_manifold_before = work.size();
   auto flip = [&](const std::vector<CellId>& g) {
     const std::uint8_t to = !s.outside[g[0]];
@@ -75,7 +82,8 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points) {
     flip(g);
     return buried;
   };
-  std::vector<int> visits(n, 0);
+  std::map<VertexId, int> visits;  // sparse: a local repair touches few vertices
+  std::set<CellId> flipped;
   while (!work.empty()) {
     const VertexId v = *work.begin();
     work.erase(work.begin());
@@ -87,25 +95,31 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points) {
     for (;;) {
       const auto groups = star_groups(s, v);
       if (groups.size() <= 2) break;
-      using Rank = std::tuple<bool, bool, std::size_t, CellId>;  // lower is preferred
+      using Rank = std::tuple<bool, bool, bool, std::size_t, CellId>;  // lower is preferred
       int best = -1;
       Rank best_rank{};
       for (int g = 0; g < int(groups.size()); ++g) {
         if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
           continue;
-        const Rank rank{keep_points && buries_a_point(groups[g]), !s.outside[groups[g][0]],
+        // A vertex visited again and again is in a cycle with its neighbours: from then on,
+        // avoid undoing an earlier flip of this run.
+        const bool undoes = visits[v] > kPatientVisits &&
+                            std::any_of(groups[g].begin(), groups[g].end(),
+                                        [&](CellId c) { return flipped.count(c) != 0; });
+        const Rank rank{undoes, keep_points && buries_a_point(groups[g]), !s.outside[groups[g][0]],
                         groups[g].size(), groups[g][0]};
         if (best < 0 || rank < best_rank) best = g, best_rank = rank;
       }
       if (best < 0) break;
       flip(groups[best]);
+      flipped.insert(groups[best].begin(), groups[best].end());
       ++r.group_flips;
       (s.outside[groups[best][0]] ? r.cells_to_outside : r.cells_to_inside) += groups[best].size();
       changed.insert(changed.end(), groups[best].begin(), groups[best].end());
     }
     for (CellId c : changed)
-      for (VertexId w : dt.cell_v[c])
-        if (w != inf && surface_fan_status(s, w, scratch) == FanStatus::non_manifold) work.insert(w);
+      for (VertexId w : dt.cell_v[c]) consider(w);
+    r.changed.insert(r.changed.end(), changed.begin(), changed.end());
   }
   return r;
 }
@@ -113,6 +127,18 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points) {
 StarRepair3d repair_stars_3d(LabelState3d& s) {
   StarRepair3d r = repair_stars_3d(s, true);
   r += repair_stars_3d(s, false);
+  return r;
+}
+
+StarRepair3d repair_stars_3d_around(LabelState3d& s, std::span<const VertexId> seeds) {
+  const FlatDt3& dt = *s.dt;
+  StarRepair3d r = repair_stars_3d(s, true, seeds, false);
+  std::vector<VertexId> again(seeds.begin(), seeds.end());
+  for (CellId c : r.changed)
+    for (VertexId w : dt.cell_v[c]) again.push_back(w);
+  std::sort(again.begin(), again.end());
+  again.erase(std::unique(again.begin(), again.end()), again.end());
+  r += repair_stars_3d(s, false, again, false);
   return r;
 }
 

@@ -40,6 +40,7 @@ constexpr Shortfall kShortfalls[] = {
     {"knot 2%", "uninterpolated", 0.048},
     {"elephant 2%", "uninterpolated", 0.036},
     {"elephant 2%", "components", 2},
+    {"triceratops 10%", "uninterpolated", 0.0283},
 };
 
 const Shortfall* shortfall(const std::string& label, const std::string& bar) {

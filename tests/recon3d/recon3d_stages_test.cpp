@@ -152,7 +152,7 @@ TEST(Recon3dStages, TwoSeparatePiecesAreJoined) {
   std::uint32_t count = 0;
   label_regions(s, 0, count);
   ASSERT_EQ(count, 2u);
-  const Connection3d r = connect_pieces_3d(s, 0, [](LabelState3d& x) { repair_stars_3d(x); });
+  const Connection3d r = connect_pieces_3d(s, 0);
   label_regions(s, 0, count);
   EXPECT_EQ(count, 1u);
   EXPECT_EQ(r.bridges, 1u);

@@ -1,7 +1,6 @@
 // include/ishape/recon3d/connect_components3d.h
 #pragma once
 #include <cstddef>
-#include <functional>
 
 #include "ishape/recon3d/label_state3d.h"
 
@@ -21,12 +20,12 @@ std::vector<std::uint32_t> label_regions(const LabelState3d& s, std::uint8_t out
 
 // Joins the pieces of one label into one region (docs/decisions-3d-surface.md). Inside
 // (`outside` = 0): every face-connected inside region is a piece. Outside (`outside` = 1): the
-// cavities, outside regions without an infinite cell. Repeatedly the smallest piece (fewest cells,
-// then smallest cell id) is bridged to another region of its label by the cheapest chain of finite
-// cells of the other label (Dijkstra across facets, each cell costing its longest edge, ties by
-// cell id); the chain changes side and `repair` restores manifold vertices. A bridge that the
-// repair does not keep is undone and its piece left alone.
-Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside,
-                               const std::function<void(LabelState3d&)>& repair);
+// cavities, outside regions without an infinite cell. Pieces are taken smallest first (fewest
+// cells, then smallest cell id); each is bridged to another region of its label by the cheapest
+// chain of finite cells of the other label (Dijkstra across facets from the piece, each cell
+// costing its longest edge, ties by cell id); the chain changes side and the star repair around
+// it restores manifold vertices. A bridge the repair does not keep is undone and its piece left.
+// Work is local to each piece and its bridge.
+Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside);
 
 }  // namespace ishape

@@ -1,6 +1,8 @@
 // include/ishape/recon3d/star_repair3d.h
 #pragma once
 #include <cstddef>
+#include <span>
+#include <vector>
 
 #include "ishape/recon3d/label_state3d.h"
 
@@ -11,6 +13,7 @@ struct StarRepair3d {
   std::size_t group_flips = 0;
   std::size_t cells_to_outside = 0, cells_to_inside = 0;
   std::size_t vertices_given_up = 0;  // still non-manifold after kMaxVisits visits
+  std::vector<CellId> changed;        // cells whose label changed, in order (may repeat)
   StarRepair3d& operator+=(const StarRepair3d& o);
 };
 
@@ -22,10 +25,14 @@ struct StarRepair3d {
 // carving cuts them), then the fewest cells, then the smallest cell id. Vertices are visited
 // smallest id first and revisited when a cell of theirs changes, so the result depends on the
 // labels alone.
-StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points);
+//
+// `seeds`: visit only these vertices (and those of the cells that change), instead of all.
+StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points,
+                             std::span<const VertexId> seeds = {}, bool all_vertices = true);
 
 // The repair used between stages: first keeping every point on the surface, then, for what is
-// left, without that guard.
+// left, without that guard. With `seeds`, local to them (and the vertices of changed cells).
 StarRepair3d repair_stars_3d(LabelState3d& s);
+StarRepair3d repair_stars_3d_around(LabelState3d& s, std::span<const VertexId> seeds);
 
 }  // namespace ishape
