@@ -84,6 +84,7 @@ add_library(ishape_recon3d
   src/recon3d/sculpt3d.cpp
   src/recon3d/connect_components3d.cpp
   src/recon3d/expose_vertices3d.cpp
+  src/recon3d/fair3d.cpp
   src/recon3d/extract_surface.cpp
   src/recon3d/reconstruct3d.cpp)
 target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)

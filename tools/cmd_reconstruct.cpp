@@ -17,8 +17,8 @@ namespace ishape::cli {
 
 namespace {
 struct ReconstructOptions {
-  std::string input, output, bc0 = "local", holes = "cut", stop_after = "connecting";
-  bool keep_pieces = false;
+  std::string input, output, bc0 = "local", holes = "cut", stop_after = "fairing";
+  bool keep_pieces = false, fairing = false;
   bool show_bc0 = false;
   CommonOptions common;
 };
@@ -38,6 +38,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
   options.holes = o.holes == "none" ? HoleCover::none : HoleCover::min_cut;
   options.stop_after = *stage_3d_from_name(o.stop_after);
   options.connect = !o.keep_pieces;
+  options.fairing = o.fairing;
   const Reconstruction3d r = reconstruct_3d(dt, options, timer);
 
   timer.start("write");
@@ -96,6 +97,10 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["inside_pieces"] = joined(r.inside_pieces);
     rep["cavities"] = joined(r.cavities);
     rep["cells_moved_to_expose_points"] = r.exposed;
+    rep["fairing"] = o.fairing;
+    if (o.fairing)
+      rep["fairing_flips"] = r.fairing.flips, rep["mean_curvature_before_fairing"] = r.fairing.mean_curvature_before,
+      rep["mean_curvature_after_fairing"] = r.fairing.mean_curvature_after;
     rep["faces"] = r.faces.size();
     rep["non_manifold_vertices"] = r.non_manifold_vertices;
     rep["uninterpolated_count"] = r.off_surface.size();
@@ -204,8 +209,12 @@ Subcommand add_reconstruct(CLI::App& app) {
       ->check(CLI::IsMember({"cut", "none"}));
   sub->add_option("--stop-after", o->stop_after,
                   "3D: write the surface after this stage: bc0, holes, segmentation, inflating, "
-                  "sculpturing, connecting (default: all stages)")
-      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing", "connecting"}));
+                  "sculpturing, connecting, fairing (default: all stages)")
+      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing",
+                             "connecting", "fairing"}));
+  sub->add_flag("--fairing", o->fairing,
+                "3D: mesh fairing by edge flips inside Delaunay tetrahedra (Algorithm 10); smoother, "
+                "but fewer of the sampled surface's own triangles");
   sub->add_flag("--keep-pieces", o->keep_pieces,
                 "3D: do not join separate pieces of the surface into one (for scenes of several "
                 "objects)");

@@ -100,6 +100,39 @@ CellId cell_other(const FlatDt3& dt, TriangleId t, CellId c) {
 }
 }  // namespace
 
+namespace {
+// Source and sink terms of one round: (cell joined to the source, cell joined to the sink or
+// kNone, capacity).
+struct Term {
+  CellId deep, shallow;
+  Capacity capacity;
+};
+
+// The outside cells within `radius` crossings of the term cells (across non-wall triangles
+// between outside cells), breadth first; `hops` gets each one's distance (kNone beyond).
+void ball_around(const FlatDt3& dt, std::span<const std::uint8_t> wall,
+                 std::span<const std::uint8_t> outside, const std::vector<Term>& terms,
+                 std::uint32_t radius, std::vector<std::uint32_t>& hops) {
+  hops.assign(dt.num_cells(), kNone);
+  std::vector<CellId> layer, next;
+  for (const Term& t : terms)
+    for (CellId c : {t.deep, t.shallow})
+      if (c != kNone && hops[c] == kNone) hops[c] = 0, layer.push_back(c);
+  for (std::uint32_t d = 1; d <= radius && !layer.empty(); ++d) {
+    next.clear();
+    for (CellId c : layer)
+      for (int i = 0; i < 4; ++i) {
+        const TriangleId t = dt.cell_t[c][i];
+        const CellId n = dt.cell_n[c][i];
+        if ((t != kNone && wall[t]) || !outside[n] || hops[n] != kNone) continue;
+        hops[n] = d;
+        next.push_back(n);
+      }
+    layer.swap(next);
+  }
+}
+}  // namespace
+
 HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
                                 int max_rounds) {
   HoleCover3d result;
@@ -110,36 +143,20 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
   auto weight = [&](TriangleId t) {
     return std::max<Capacity>(1, Capacity(std::llround(dt.tri_len2[t] / largest * kScale)));
   };
-  std::vector<std::uint32_t> depth, node(nc);
+  std::vector<std::uint32_t> depth, node(nc), hops;
   for (int round = 0; round < max_rounds; ++round) {
     HoleCoverRound info;
     info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
     const std::vector<std::uint8_t> outside = flood_outside(dt, wall, &depth);
-    // Nodes: outside finite cells in id order, then one node for all infinite cells, source, sink.
-    std::uint32_t nodes = 0;
-    for (CellId c = 0; c < nc; ++c)
-      node[c] = outside[c] && !dt.is_infinite(c) ? nodes++ : kNone;
-    const std::uint32_t infinite = nodes, source = nodes + 1, sink = nodes + 2;
-    for (CellId c = 0; c < nc; ++c)
-      if (dt.is_infinite(c)) node[c] = infinite;
-    CutGraph graph(nodes + 3);
-    std::vector<TriangleId> passes;
-    for (TriangleId t = 0; t < nt; ++t) {
-      const auto& c = dt.tri_c[t];
-      if (!outside[c[0]] || !outside[c[1]]) continue;
-      if (!wall[t]) {
-        passes.push_back(t);
-        graph.add(node[c[0]], node[c[1]], weight(t), weight(t));
-      } else {
-        ++info.deflated;
-      }
-    }
     const std::vector<CellId> inside =
         info.oriented ? orient_deflated_walls(dt, wall, outside) : std::vector<CellId>();
+    // Terms: every deflated wall with a deep side; caps for oriented ones.
+    std::vector<Term> terms;
     std::vector<std::uint8_t> capped(info.oriented ? nt : 0, 0);
     for (TriangleId t = 0; t < nt; ++t) {
       const auto& c = dt.tri_c[t];
       if (!wall[t] || !outside[c[0]] || !outside[c[1]]) continue;
+      ++info.deflated;
       CellId deep = kNone;
       if (info.oriented && inside[t] != kNone) {
         deep = inside[t];
@@ -149,8 +166,7 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
       }
       if (deep == kNone) continue;
       ++info.seeded;
-      graph.add(source, node[deep], weight(t), 0);
-      graph.add(node[cell_other(dt, t, deep)], sink, weight(t), 0);
+      terms.push_back({deep, cell_other(dt, t, deep), weight(t)});
       if (!info.oriented || inside[t] == kNone) continue;
       // Caps: a surface wall that a walk from the inside side meets from its outside cell closes
       // the pocket between them; cutting it off removes that wall from the surface.
@@ -161,15 +177,62 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
         const auto& wc = dt.tri_c[w.wall];
         if (outside[wc[0]] != outside[wc[1]] && outside[w.cell] && !capped[w.wall]) {
           capped[w.wall] = 1;
-          graph.add(source, node[w.cell], weight(w.wall), 0);
+          terms.push_back({w.cell, kNone, weight(w.wall)});
           ++info.caps;
         }
       }
     }
-    graph.add(infinite, sink, kInfinite, 0);
-    double flow = 0;
-    const std::vector<std::uint8_t> reached = graph.source_side(source, sink, flow);
-    info.flow = flow / kScale;
+    if (terms.empty()) {
+      result.rounds.push_back(info);
+      break;
+    }
+    // Solve on a ball of outside cells around the terms whose rim is tied to the sink (far away
+    // is as good as infinity), doubling the radius until the cut keeps clear of the rim; with few
+    // terms this is a small graph. Large term sets use every outside cell at once.
+    std::size_t outside_cells = 0;
+    for (CellId c = 0; c < nc; ++c) outside_cells += outside[c];
+    std::uint32_t radius = terms.size() * 64 < outside_cells ? 16 : kNone;
+    std::vector<std::uint8_t> reached;
+    std::vector<TriangleId> passes;
+    std::uint32_t nodes = 0;
+    for (;;) {
+      if (radius != kNone) ball_around(dt, wall, outside, terms, radius, hops);
+      auto in_ball = [&](CellId c) { return radius == kNone || hops[c] != kNone; };
+      // Nodes: the ball's finite cells in id order, then one for the infinite cells, source, sink.
+      nodes = 0;
+      for (CellId c = 0; c < nc; ++c)
+        node[c] = outside[c] && !dt.is_infinite(c) && in_ball(c) ? nodes++ : kNone;
+      const std::uint32_t infinite = nodes, source = nodes + 1, sink = nodes + 2;
+      for (CellId c = 0; c < nc; ++c)
+        if (dt.is_infinite(c)) node[c] = infinite;
+      CutGraph graph(nodes + 3);
+      passes.clear();
+      for (TriangleId t = 0; t < nt; ++t) {
+        const auto& c = dt.tri_c[t];
+        if (wall[t] || !outside[c[0]] || !outside[c[1]] || node[c[0]] == kNone || node[c[1]] == kNone)
+          continue;
+        passes.push_back(t);
+        graph.add(node[c[0]], node[c[1]], weight(t), weight(t));
+      }
+      for (const Term& t : terms) {
+        graph.add(source, node[t.deep], t.capacity, 0);
+        if (t.shallow != kNone) graph.add(node[t.shallow], sink, t.capacity, 0);
+      }
+      graph.add(infinite, sink, kInfinite, 0);
+      if (radius != kNone)
+        for (CellId c = 0; c < nc; ++c)
+          if (hops[c] == radius && node[c] != kNone && node[c] != infinite)
+            graph.add(node[c], sink, kInfinite, 0);
+      double flow = 0;
+      reached = graph.source_side(source, sink, flow);
+      info.flow = flow / kScale;
+      if (radius == kNone) break;
+      bool near_rim = false;
+      for (CellId c = 0; c < nc && !near_rim; ++c)
+        near_rim = node[c] != kNone && node[c] < nodes && reached[node[c]] && hops[c] + 1 >= radius;
+      if (!near_rim) break;
+      radius = radius >= (1u << 20) ? kNone : radius * 2;
+    }
     for (std::uint32_t k = 0; k < nodes; ++k) info.cells_cut_off += reached[k];
     std::size_t added = 0;
     for (TriangleId t : passes) {

@@ -11,10 +11,7 @@ Inflation3d inflate_3d(LabelState3d& s) {
   Inflation3d r;
   std::vector<std::array<VertexId, 2>> scratch;
   std::vector<std::uint8_t> bad(n, 0);
-  for (VertexId v = 0; v < n; ++v) {
-    bad[v] = surface_fan_status(s, v, scratch) == FanStatus::non_manifold;
-    r.non_manifold_before += bad[v];
-  }
+  for (VertexId v : non_manifold_vertices(s)) bad[v] = 1, ++r.non_manifold_before;
   // Σλ over the cell's facets on the surface, or -1 when it is no candidate.
   auto priority = [&](CellId q) -> double {
     if (!s.outside[q] || dt.is_infinite(q)) return -1;

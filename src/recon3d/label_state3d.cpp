@@ -9,6 +9,14 @@ FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
   return fan_status(*s.dt, v, [&](TriangleId t) { return s.on_surface(t); }, scratch);
 }
 
+std::vector<VertexId> non_manifold_vertices(const LabelState3d& s) {
+  const auto status = fan_statuses(*s.dt, [&](TriangleId t) { return s.on_surface(t); });
+  std::vector<VertexId> out;
+  for (VertexId v = 0; v < status.size(); ++v)
+    if (status[v] == FanStatus::non_manifold) out.push_back(v);
+  return out;
+}
+
 EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b) {
   const std::array<VertexId, 2> key{std::min(a, b), std::max(a, b)};
   const auto it = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), key);

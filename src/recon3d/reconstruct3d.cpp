@@ -9,9 +9,9 @@
 namespace ishape {
 
 namespace {
-constexpr const char* kNames[] = {"bc0",       "holes",       "segmentation",
-                                  "inflating", "sculpturing", "connecting"};
-constexpr int kStages = 6;
+constexpr const char* kNames[] = {"bc0",         "holes",      "segmentation", "inflating",
+                                  "sculpturing", "connecting", "fairing"};
+constexpr int kStages = 7;
 }  // namespace
 
 const char* stage_3d_name(Stage3d stage) { return kNames[int(stage)]; }
@@ -35,9 +35,7 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     timer.start("extract");
     r.faces = extract_surface(s);
     r.off_surface = vertices_off_surface(s);
-    std::vector<std::array<VertexId, 2>> scratch;
-    for (VertexId v = 0; v < dt.num_vertices(); ++v)
-      r.non_manifold_vertices += surface_fan_status(s, v, scratch) == FanStatus::non_manifold;
+    r.non_manifold_vertices = non_manifold_vertices(s).size();
     r.mean_curvature = surface_mean_curvature(s);
     timer.stop();
     return r;
@@ -60,11 +58,16 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   timer.start("sculpturing");
   r.sculpture = sculpt_3d(s, wall);
   r.repair_after_sculpturing = repair_stars_3d(s);  // membranes without a legal choice
-  if (stop_here(Stage3d::sculpturing) || !o.connect) return finish();
-  timer.start("connecting");
-  r.inside_pieces = connect_pieces_3d(s, 0);
-  r.cavities = connect_pieces_3d(s, 1);
-  r.exposed = expose_buried_vertices(s);
+  if (stop_here(Stage3d::sculpturing)) return finish();
+  if (o.connect) {
+    timer.start("connecting");
+    r.inside_pieces = connect_pieces_3d(s, 0);
+    r.cavities = connect_pieces_3d(s, 1);
+    r.exposed = expose_buried_vertices(s);
+  }
+  if (stop_here(Stage3d::connecting) || !o.fairing) return finish();
+  timer.start("fairing");
+  r.fairing = fair_3d(s);
   return finish();
 }
 

@@ -68,9 +68,25 @@ double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> ver
 }  // namespace
 
 double surface_mean_curvature(const LabelState3d& s) {
-  std::vector<VertexId> all(s.dt->num_vertices());
-  for (VertexId v = 0; v < all.size(); ++v) all[v] = v;
-  return local_mean_curvature(s, all);
+  const FlatDt3& dt = *s.dt;
+  const auto& P = dt.points;
+  std::vector<double> h(dt.num_edges(), 0);  // per edge, then summed in edge order
+  parallel_for_range(dt.num_edges(), [&](std::size_t e) {
+    VertexId apex[2];
+    int k = 0;
+    for (TriangleId t : dt.triangles_around(EdgeId(e))) {
+      if (!s.on_surface(t)) continue;
+      if (k < 2)
+        for (VertexId w : dt.tri_v[t])
+          if (w != dt.edge_v[e][0] && w != dt.edge_v[e][1]) apex[k] = w;
+      ++k;
+    }
+    if (k == 2)
+      h[e] = geom::edge_mean_curvature(P[dt.edge_v[e][0]], P[dt.edge_v[e][1]], P[apex[0]], P[apex[1]]);
+  });
+  double sum = 0;
+  for (double x : h) sum += x;
+  return sum;
 }
 
 Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
@@ -89,8 +105,9 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     return s.on_surface(t) || (wall[t] && !s.outside[c[0]] && !s.outside[c[1]]);
   };
   std::vector<std::uint8_t> interior(nc, 0);  // per inner component
+  const std::vector<FanStatus> thin = fan_statuses(dt, kept);
   for (VertexId v = 0; v < n; ++v) {
-    if (fan_status(dt, v, kept, scratch) != FanStatus::one_fan) continue;
+    if (thin[v] != FanStatus::one_fan) continue;
     for (CellId c : dt.cells_around(v))
       if (!s.outside[c]) interior[inner[c]] = 1;
   }
@@ -114,8 +131,10 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
       if (label[c] == kBubble && !seen[inner[c]]) seen[inner[c]] = 1, ++r.bubbles;
   }
 
-  // The facet of smallest circumradius of each bubble cell (ties: smaller triangle id).
+  // The facet of smallest circumradius of each bubble cell (ties: smaller triangle id), cached.
+  std::vector<std::int8_t> small_facet(nc, -1);
   auto smallest_circle_facet = [&](CellId q) {
+    if (small_facet[q] >= 0) return int(small_facet[q]);
     int best = 0;
     double best_r = INFINITY;
     for (int i = 0; i < 4; ++i) {
@@ -123,6 +142,7 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
       const double rad = geom::circumradius(P[v[0]], P[v[1]], P[v[2]]);
       if (rad < best_r || (rad == best_r && dt.cell_t[q][i] < dt.cell_t[q][best])) best = i, best_r = rad;
     }
+    small_facet[q] = std::int8_t(best);
     return best;
   };
   auto separates = [&](TriangleId t, int a) {

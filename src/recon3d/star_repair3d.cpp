@@ -58,7 +58,7 @@ StarRepair3d& StarRepair3d::operator+=(const StarRepair3d& o) {
 StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const VertexId> seeds,
                              bool all_vertices) {
   const FlatDt3& dt = *s.dt;
-  const VertexId n = dt.num_vertices(), inf = dt.infinite_vertex();
+  const VertexId inf = dt.infinite_vertex();
   StarRepair3d r;
   std::vector<std::array<VertexId, 2>> scratch;
   std::set<VertexId> work;
@@ -66,7 +66,7 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     if (v != inf && surface_fan_status(s, v, scratch) == FanStatus::non_manifold) work.insert(v);
   };
   if (all_vertices)
-    for (VertexId v = 0; v < n; ++v) consider(v);
+    for (VertexId v : non_manifold_vertices(s)) work.insert(v);
   for (VertexId v : seeds) consider(v);
   r.non_manifold_before = work.size();
   auto flip = [&](const std::vector<CellId>& g) {
@@ -124,22 +124,26 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
   return r;
 }
 
-StarRepair3d repair_stars_3d(LabelState3d& s) {
-  StarRepair3d r = repair_stars_3d(s, true);
-  r += repair_stars_3d(s, false);
-  return r;
-}
-
-StarRepair3d repair_stars_3d_around(LabelState3d& s, std::span<const VertexId> seeds) {
+namespace {
+// Both passes; the second visits the seeds and the vertices of the cells the first changed.
+StarRepair3d two_passes(LabelState3d& s, std::span<const VertexId> seeds, bool all_vertices) {
   const FlatDt3& dt = *s.dt;
-  StarRepair3d r = repair_stars_3d(s, true, seeds, false);
+  StarRepair3d r = repair_stars_3d(s, true, seeds, all_vertices);
   std::vector<VertexId> again(seeds.begin(), seeds.end());
+  if (all_vertices) again = non_manifold_vertices(s);
   for (CellId c : r.changed)
     for (VertexId w : dt.cell_v[c]) again.push_back(w);
   std::sort(again.begin(), again.end());
   again.erase(std::unique(again.begin(), again.end()), again.end());
   r += repair_stars_3d(s, false, again, false);
   return r;
+}
+}  // namespace
+
+StarRepair3d repair_stars_3d(LabelState3d& s) { return two_passes(s, {}, true); }
+
+StarRepair3d repair_stars_3d_around(LabelState3d& s, std::span<const VertexId> seeds) {
+  return two_passes(s, seeds, false);
 }
 
 }  // namespace ishape

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "ishape/core/parallel.h"
 #include "ishape/delaunay/flat_dt3.h"
 
 namespace ishape {
@@ -46,6 +47,21 @@ FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
                      std::vector<std::array<VertexId, 2>>& scratch);
 FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
                              std::vector<std::array<VertexId, 2>>& scratch);
+
+// The fan status of every vertex for one triangle set, computed in parallel (each vertex on its
+// own, so the result does not depend on the schedule).
+template <class InSet>
+std::vector<FanStatus> fan_statuses(const FlatDt3& dt, InSet&& in_set) {
+  std::vector<FanStatus> out(dt.num_vertices());
+  parallel_for_range(out.size(), [&](std::size_t v) {
+    thread_local std::vector<std::array<VertexId, 2>> scratch;
+    out[v] = fan_status(dt, VertexId(v), in_set, scratch);
+  });
+  return out;
+}
+
+// The surface vertices whose surface triangles are not one closed fan, ascending.
+std::vector<VertexId> non_manifold_vertices(const LabelState3d& s);
 
 // The edge (a, b), a != b, of the triangulation, or kNone.
 EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b);

@@ -9,6 +9,7 @@
 #include "ishape/core/stage_timer.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/recon3d/connect_components3d.h"
+#include "ishape/recon3d/fair3d.h"
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/inflate3d.h"
 #include "ishape/recon3d/sculpt3d.h"
@@ -18,7 +19,7 @@ namespace ishape {
 
 // Stages of the 3D method in the order they run; `stop_after` ends the pipeline after one of them
 // and returns the surface at that point.
-enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing, connecting };
+enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing, connecting, fairing };
 std::optional<Stage3d> stage_3d_from_name(const std::string& name);
 const char* stage_3d_name(Stage3d stage);
 
@@ -27,7 +28,8 @@ enum class HoleCover { min_cut, none };
 struct Reconstruct3dOptions {
   Bc0Kind bc0 = Bc0Kind::local;
   HoleCover holes = HoleCover::min_cut;
-  Stage3d stop_after = Stage3d::connecting;
+  Stage3d stop_after = Stage3d::fairing;
+  bool fairing = false;  // Algorithm 10; off by default (docs/decisions-3d-surface.md)
   bool connect = true;  // join inside pieces and outside cavities (docs/decisions-3d-surface.md)
 };
 
@@ -40,6 +42,7 @@ struct Reconstruction3d {
   StarRepair3d repair_after_sculpturing;
   Connection3d inside_pieces, cavities;
   std::size_t exposed = 0;          // cells moved outside to bring buried points to the surface
+  Fairing3d fairing;
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
   std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
   std::size_t non_manifold_vertices = 0;        // of the result (0 after inflating)
@@ -48,7 +51,7 @@ struct Reconstruction3d {
 
 // The 3D boundary construction (thesis chapter 5, ALGORITHMS.md §3) on a Delaunay triangulation:
 // BC0 -> hull-hole cover -> flood from infinity -> star repair and inflating -> sculpturing and
-// membranes -> joining pieces, exposing buried points.
+// membranes -> joining pieces, exposing buried points -> fairing (optional).
 // Stage timings go to `timer` under the names of stage_3d_name.
 Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& options,
                                 StageTimer& timer);

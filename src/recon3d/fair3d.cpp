@@ -1,0 +1,105 @@
+#include "ishape/recon3d/fair3d.h"
+
+#include <deque>
+#include <optional>
+
+#include "ishape/recon3d/geometry3d.h"
+#include "ishape/recon3d/sculpt3d.h"
+
+namespace ishape {
+
+namespace {
+// H_e of a surface edge with exactly two surface triangles; 0 without any; nothing otherwise.
+std::optional<double> edge_curvature(const LabelState3d& s, EdgeId e) {
+  const FlatDt3& dt = *s.dt;
+  const VertexId x = dt.edge_v[e][0], y = dt.edge_v[e][1];
+  VertexId apex[2];
+  int k = 0;
+  for (TriangleId t : dt.triangles_around(e)) {
+    if (!s.on_surface(t)) continue;
+    if (k == 2) return std::nullopt;
+    for (VertexId w : dt.tri_v[t])
+      if (w != x && w != y) apex[k] = w;
+    ++k;
+  }
+  if (k == 0) return 0.0;
+  if (k == 1) return std::nullopt;
+  const auto& P = dt.points;
+  return geom::edge_mean_curvature(P[x], P[y], P[apex[0]], P[apex[1]]);
+}
+}  // namespace
+
+Fairing3d fair_3d(LabelState3d& s) {
+  const FlatDt3& dt = *s.dt;
+  Fairing3d r;
+  r.mean_curvature_before = surface_mean_curvature(s);
+  std::vector<std::array<VertexId, 2>> scratch;
+  std::deque<EdgeId> work;
+  std::vector<std::uint8_t> queued(dt.num_edges(), 0);
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
+    if (s.on_surface(t))
+      for (EdgeId e : dt.tri_e[t]) queued[e] = 1;
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    if (queued[e]) work.push_back(e);
+  while (!work.empty()) {
+    const EdgeId e = work.front();
+    work.pop_front();
+    queued[e] = 0;
+    TriangleId pair[2];
+    int k = 0;
+    for (TriangleId t : dt.triangles_around(e))
+      if (s.on_surface(t)) {
+        if (k < 2) pair[k] = t;
+        ++k;
+      }
+    if (k != 2) continue;
+    CellId q = kNone;  // the cell with both triangles as faces
+    for (CellId a : dt.tri_c[pair[0]])
+      for (CellId b : dt.tri_c[pair[1]])
+        if (a == b && !dt.is_infinite(a)) q = a;
+    if (q == kNone) continue;
+    int on = 0;
+    for (int i = 0; i < 4; ++i) on += s.outside[dt.cell_n[q][i]] != s.outside[q];
+    if (on != 2) continue;
+    const auto& v = dt.cell_v[q];
+    std::array<EdgeId, 6> edges;
+    int m = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) edges[m++] = find_edge(dt, v[i], v[j]);
+    const VertexId x = dt.edge_v[e][0], y = dt.edge_v[e][1];
+    VertexId o[2];
+    int n = 0;
+    for (VertexId w : v)
+      if (w != x && w != y) o[n++] = w;
+    bool opposite_on_surface = false;
+    for (TriangleId t : dt.triangles_around(find_edge(dt, o[0], o[1])))
+      opposite_on_surface = opposite_on_surface || s.on_surface(t);
+    if (opposite_on_surface) continue;
+    double before = 0, after = 0;
+    bool valid = true;
+    for (EdgeId f : edges) {
+      const auto h = edge_curvature(s, f);
+      if (!h) valid = false;
+      else before += *h;
+    }
+    if (!valid) continue;
+    s.outside[q] = !s.outside[q];
+    for (EdgeId f : edges) {
+      const auto h = edge_curvature(s, f);
+      if (!h) valid = false;
+      else after += *h;
+    }
+    for (VertexId w : v) valid = valid && surface_fan_status(s, w, scratch) == FanStatus::one_fan;
+    if (!valid || !(after < before - 1e-12 * (1 + before))) {
+      s.outside[q] = !s.outside[q];
+      continue;
+    }
+    ++r.flips;
+    for (EdgeId f : edges)
+      if (!queued[f]) queued[f] = 1, work.push_back(f);
+  }
+  r.mean_curvature_after = surface_mean_curvature(s);
+  return r;
+}
+
+}  // namespace ishape
