@@ -72,6 +72,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                         {"cut_weight", h.flow}});
     rep["hole_cover_rounds"] = rounds;
     rep["hole_cover_triangles"] = r.cover.added.size();
+    rep["holes_covered"] = r.cover.holes;
     rep["star_repair"] = {{"non_manifold_vertices", r.repair.non_manifold_before},
                           {"group_flips", r.repair.group_flips},
                           {"cells_to_outside", r.repair.cells_to_outside},
@@ -104,6 +105,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["faces"] = r.faces.size();
     rep["non_manifold_vertices"] = r.non_manifold_vertices;
     rep["uninterpolated_count"] = r.off_surface.size();
+    rep["dominantly_interior_count"] = r.dominantly_interior;
     nlohmann::json off = nlohmann::json::array();
     for (VertexId v : r.off_surface)
       off.push_back({{"id", v},

@@ -248,6 +248,20 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     if (added == 0) break;
   }
   std::sort(result.added.begin(), result.added.end());
+  // Holes covered: groups of cover triangles sharing edges.
+  std::vector<std::pair<EdgeId, std::uint32_t>> by_edge;
+  for (std::uint32_t k = 0; k < result.added.size(); ++k)
+    for (EdgeId e : dt.tri_e[result.added[k]]) by_edge.push_back({e, k});
+  std::sort(by_edge.begin(), by_edge.end());
+  std::vector<std::uint32_t> group(result.added.size());
+  for (std::uint32_t k = 0; k < group.size(); ++k) group[k] = k;
+  auto find = [&](std::uint32_t x) {
+    while (group[x] != x) x = group[x] = group[group[x]];
+    return x;
+  };
+  for (std::size_t i = 1; i < by_edge.size(); ++i)
+    if (by_edge[i].first == by_edge[i - 1].first) group[find(by_edge[i].second)] = find(by_edge[i - 1].second);
+  for (std::uint32_t k = 0; k < group.size(); ++k) result.holes += find(k) == k;
   return result;
 }
 

@@ -35,6 +35,11 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     timer.start("extract");
     r.faces = extract_surface(s);
     r.off_surface = vertices_off_surface(s);
+    for (VertexId v : r.off_surface) {
+      bool inside = true;
+      for (CellId c : dt.cells_around(v)) inside = inside && !s.outside[c];
+      r.dominantly_interior += inside;
+    }
     r.non_manifold_vertices = non_manifold_vertices(s).size();
     r.mean_curvature = surface_mean_curvature(s);
     timer.stop();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "ishape/core/canonical_points.h"
@@ -191,6 +192,41 @@ TEST(Recon3dStages, EvenlySpacedPointsOnASphereGiveTheirHull) {
   EXPECT_EQ(in_hull, hull.size());
   EXPECT_EQ(r.faces.size(), hull.size());
   EXPECT_TRUE(r.off_surface.empty());
+}
+
+}  // namespace ishape
+
+namespace ishape {
+
+// Fairing (Algorithm 10) flips only where Σ H_e drops and keeps every vertex manifold.
+TEST(Recon3dStages, FairingLowersMeanCurvatureAndKeepsAManifold) {
+  std::vector<Point3> p;
+  std::uint64_t seed = 29;
+  for (int i = 0; i < 600; ++i) {  // a bumpy, non-uniform sphere: many edges worth flipping
+    const double u = synth::uniform01(seed) * 2 - 1, a = synth::uniform01(seed) * 6.283185307179586;
+    const double r = 1 + 0.08 * synth::uniform01(seed), s = std::sqrt(1 - u * u);
+    p.push_back({r * s * std::cos(a), r * s * std::sin(a), r * u});
+  }
+  const FlatDt3 dt = delaunay_3d(canonicalize(p, 3).points, 1);
+  StageTimer timer;
+  Reconstruct3dOptions o;
+  const Reconstruction3d plain = reconstruct_3d(dt, o, timer);
+  o.fairing = true;
+  const Reconstruction3d faired = reconstruct_3d(dt, o, timer);
+  EXPECT_GT(faired.fairing.flips, 0u);
+  EXPECT_LT(faired.fairing.mean_curvature_after, faired.fairing.mean_curvature_before);
+  EXPECT_DOUBLE_EQ(faired.fairing.mean_curvature_before, plain.mean_curvature);
+  EXPECT_DOUBLE_EQ(faired.fairing.mean_curvature_after, faired.mean_curvature);
+  EXPECT_EQ(faired.non_manifold_vertices, 0u);
+  EXPECT_EQ(faired.off_surface.size(), plain.off_surface.size());  // a flip moves no point off
+  // Closed and oriented: every directed edge appears once, its reverse once.
+  std::map<std::pair<VertexId, VertexId>, int> directed;
+  for (const auto& f : faired.faces)
+    for (int i = 0; i < 3; ++i) ++directed[{f[i], f[(i + 1) % 3]}];
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1);
+    EXPECT_EQ(directed.count({e.second, e.first}), 1u);
+  }
 }
 
 }  // namespace ishape

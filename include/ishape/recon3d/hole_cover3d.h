@@ -34,6 +34,7 @@ struct HoleCoverRound {
 struct HoleCover3d {
   std::vector<TriangleId> added;  // sorted
   std::vector<HoleCoverRound> rounds;
+  std::size_t holes = 0;          // covers: edge-connected groups of the added triangles
 };
 
 // The parameter-free minimum-cut cover of hull-holes (ALGORITHMS.md §3.9). Walls K start as

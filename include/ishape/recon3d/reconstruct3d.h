@@ -45,6 +45,7 @@ struct Reconstruction3d {
   Fairing3d fairing;
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
   std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
+  std::size_t dominantly_interior = 0;          // of them, those with only inside cells around
   std::size_t non_manifold_vertices = 0;        // of the result (0 after inflating)
   double mean_curvature = 0;                    // Σ H_e of the result
 };
