@@ -99,8 +99,11 @@ class Joiner {
   }
 
   // The cheapest chain of finite cells of the other label from `piece` to another region.
-  std::vector<CellId> bridge(std::uint32_t piece) {
-    auto usable = [&](CellId c) { return s_.outside[c] != label_ && !dt_.is_infinite(c); };
+  std::vector<CellId> bridge(std::uint32_t piece, const std::vector<CellId>& banned) {
+    auto usable = [&](CellId c) {
+      return s_.outside[c] != label_ && !dt_.is_infinite(c) &&
+             std::find(banned.begin(), banned.end(), c) == banned.end();
+    };
     auto touches_other = [&](CellId c) {
       for (CellId d : dt_.cell_n[c]) {
         const std::uint32_t k = region_of(d);
@@ -165,9 +168,21 @@ class Joiner {
     return found;
   }
 
+  // Tries the cheapest bridge, then (when the repair does not keep it) the cheapest avoiding the
+  // cells where the failed ones arrived, up to kAttempts bridges.
   bool join(std::uint32_t piece, Connection3d& r) {
-    const std::vector<CellId> chain = bridge(piece);
-    if (chain.empty()) return false;
+    static constexpr int kAttempts = 3;
+    std::vector<CellId> banned;
+    for (int attempt = 0; attempt < kAttempts; ++attempt) {
+      const std::vector<CellId> chain = bridge(piece, banned);
+      if (chain.empty()) return false;
+      if (try_chain(piece, chain, r)) return true;
+      banned.push_back(chain.front());  // the cell touching the other region
+    }
+    return false;
+  }
+
+  bool try_chain(std::uint32_t piece, const std::vector<CellId>& chain, Connection3d& r) {
     std::vector<std::pair<CellId, std::uint8_t>> log;  // (cell, label before), to undo
     std::vector<VertexId> around;
     for (CellId c : chain) {

@@ -37,10 +37,6 @@ constexpr Shortfall kShortfalls[] = {
     {"elephant", "hausdorff", 0.0123},     // Advancing Front: 0.0161
     {"triceratops", "hausdorff", 0.0197},  // Advancing Front: 0.0287
     {"triceratops", "recall", 0.434},      // of a 0.62 Delaunay ceiling (bar 0.85 x 0.62 = 0.53)
-    {"knot 2%", "uninterpolated", 0.048},
-    {"elephant 2%", "uninterpolated", 0.036},
-    {"elephant 2%", "components", 2},
-    {"triceratops 10%", "uninterpolated", 0.0283},
 };
 
 const Shortfall* shortfall(const std::string& label, const std::string& bar) {

@@ -6,11 +6,12 @@
 
 namespace ishape {
 
-// Brings buried sample points back onto the surface where one cell suffices: an inside cell that
-// contains a vertex with no surface triangle and has exactly one facet on the surface, the facet
-// opposite that vertex, moves outside. By Boissonnat's rule (a tetrahedron with one boundary
-// facet whose opposite vertex is not on the boundary) the surface stays a closed manifold. Cells
-// are taken in id order, passes repeat while one exposes a vertex. Returns the cells moved.
+// Brings sample points on no surface triangle back onto the surface. Such a point has cells of one
+// label around it: buried (inside) or floating (outside). One cell of its star next to the other
+// label, or such a cell behind one of the star, changes label when that makes the point and every
+// vertex of the changed cells manifold (infinite cells never change).
+// Vertices in id order, cells in id order, passes repeat while one exposes a point. Returns the
+// cells moved.
 std::size_t expose_buried_vertices(LabelState3d& s);
 
 }  // namespace ishape
