@@ -35,7 +35,9 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
   });
   Reconstruct3dOptions options;
   options.bc0 = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
-  options.holes = o.holes == "none" ? HoleCover::none : HoleCover::min_cut;
+  options.holes = o.holes == "none"     ? HoleCover::none
+                  : o.holes == "thesis" ? HoleCover::thesis
+                                        : HoleCover::min_cut;
   options.stop_after = *stage_3d_from_name(o.stop_after);
   options.connect = !o.keep_pieces;
   options.fairing = o.fairing;
@@ -73,6 +75,14 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["hole_cover_rounds"] = rounds;
     rep["hole_cover_triangles"] = r.cover.added.size();
     rep["holes_covered"] = r.cover.holes;
+    if (options.holes == HoleCover::thesis)
+      rep["thesis_hole_cover"] = {{"rounds", r.thesis_cover.rounds},
+                                  {"boundaries", r.thesis_cover.boundaries},
+                                  {"potential_holes", r.thesis_cover.potential},
+                                  {"holes_found", r.thesis_cover.holes},
+                                  {"holes_covered", r.thesis_cover.covered},
+                                  {"holes_twisted", r.thesis_cover.twisted},
+                                  {"triangles", r.thesis_cover.added.size()}};
     rep["star_repair"] = {{"non_manifold_vertices", r.repair.non_manifold_before},
                           {"group_flips", r.repair.group_flips},
                           {"cells_to_outside", r.repair.cells_to_outside},
@@ -207,8 +217,9 @@ Subcommand add_reconstruct(CLI::App& app) {
       ->check(CLI::IsMember({"local", "greedy"}));
   sub->add_flag("--show-bc0", o->show_bc0, "2D SVG output: draw the Minimum Boundary Complex too");
   sub->add_option("--holes", o->holes,
-                  "3D hull-hole cover: cut (default, minimum cut) or none")
-      ->check(CLI::IsMember({"cut", "none"}));
+                  "3D hull-hole cover: cut (default, minimum cut), thesis (the thesis' OCB "
+                  "detection and disk cover, for comparison) or none")
+      ->check(CLI::IsMember({"cut", "thesis", "none"}));
   sub->add_option("--stop-after", o->stop_after,
                   "3D: write the surface after this stage: bc0, holes, segmentation, inflating, "
                   "sculpturing, connecting, fairing (default: all stages)")

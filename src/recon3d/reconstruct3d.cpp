@@ -52,6 +52,7 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   }
   timer.start("holes");
   if (o.holes == HoleCover::min_cut) r.cover = cover_holes_min_cut(dt, wall);
+  if (o.holes == HoleCover::thesis) r.thesis_cover = cover_holes_thesis(dt, wall);
   timer.start("segmentation");
   s.outside = flood_outside(dt, wall);
   if (stop_here(Stage3d::holes) || stop_here(Stage3d::segmentation)) return finish();

@@ -126,6 +126,8 @@ TEST(CliErrors, ThreeDimensionalCommandsWork) {
   for (const char* stage : {"bc0", "holes", "segmentation", "inflating", "sculpturing", "connecting", "fairing"})
     EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after " + stage).code, 0) << stage;
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --fairing").code, 0);
+  for (const char* holes : {"thesis", "none"})
+    EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --holes " + holes).code, 0) << holes;
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after polishing").code, 2);
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.svg -q").code, 2);
   const std::string holed = file("holed.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");

@@ -85,6 +85,8 @@ double delaunay_share(const FlatDt3& dt, const MeshData& truth) {
   return double(hit) / double(truth.triangles.size());
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+
 class Surface3dQuality : public ::testing::TestWithParam<Case> {};
 }  // namespace
 

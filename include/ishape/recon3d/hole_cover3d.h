@@ -48,3 +48,27 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
                                 int max_rounds = 6);
 
 }  // namespace ishape
+
+namespace ishape {
+
+// The thesis' own hull-hole detection and cover (§5.5.3–§5.6, ALGORITHMS.md §3.5), in label form as
+// the prototype read it: per round, flood from infinity; OC = deflated walls, CC = face-connected
+// non-outside cells; SE = edges shared by a deflated wall and a surface triangle; OC boundaries
+// (OCB) = vertex-connected components of SE's 2-core. An OCB is a potential hole when it touches
+// more than one CC, or one CC of genus > 0 (Algorithm 11's strip test is not applied: every such
+// OCB counts); it is a hole by the heuristic of §5.6.2 (a vertex on the surface or a deflated
+// wall, joined to the OCB by a triangle's edge and in no other OCB). Its cover (Lemma 11) is the
+// disk grown smallest key first from the OCB inside H(V), V the vertices of the associated CCs,
+// from triangles with the outside on both sides; no disk: a twisted hole, reported. Rounds repeat
+// until nothing is added (at most `max_rounds`). Kept as the reference the minimum cut is measured
+// against (docs/decisions-3d-surface.md); updates `wall`.
+struct ThesisHoleCover {
+  std::vector<TriangleId> added;  // sorted
+  std::size_t rounds = 0;
+  std::size_t boundaries = 0;     // OCBs seen, summed over rounds
+  std::size_t potential = 0, holes = 0, covered = 0, twisted = 0;
+};
+ThesisHoleCover cover_holes_thesis(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
+                                   int max_rounds = 6);
+
+}  // namespace ishape

@@ -23,7 +23,7 @@ enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing, connectin
 std::optional<Stage3d> stage_3d_from_name(const std::string& name);
 const char* stage_3d_name(Stage3d stage);
 
-enum class HoleCover { min_cut, none };
+enum class HoleCover { min_cut, thesis, none };
 
 struct Reconstruct3dOptions {
   Bc0Kind bc0 = Bc0Kind::local;
@@ -35,7 +35,8 @@ struct Reconstruct3dOptions {
 
 struct Reconstruction3d {
   std::vector<TriangleId> bc0;                  // sorted
-  HoleCover3d cover;
+  HoleCover3d cover;                            // --holes cut
+  ThesisHoleCover thesis_cover;                 // --holes thesis
   StarRepair3d repair;              // before inflating
   Inflation3d inflation;
   Sculpture3d sculpture;
