@@ -57,4 +57,17 @@ void write_report(const std::string& path, const nlohmann::json& report) {
   f.commit();
 }
 
+nlohmann::json point_list_json(const PointSet& points, const std::vector<VertexId>& ids) {
+  nlohmann::json list = nlohmann::json::array();
+  for (VertexId v : ids) {
+    nlohmann::json p{{"id", v},
+                     {"input_index", points.first_input_index[v]},
+                     {"x", points.points[v].x},
+                     {"y", points.points[v].y}};
+    if (points.dim == 3) p["z"] = points.points[v].z;
+    list.push_back(p);
+  }
+  return list;
+}
+
 }  // namespace ishape::cli

@@ -64,6 +64,9 @@ nlohmann::json base_report(const std::string& command, const std::string& input,
                            const StageTimer& timer);
 void write_report(const std::string& path, const nlohmann::json& report);
 
+// Points named in a report: id, input line index and coordinates (z in 3D) of each.
+nlohmann::json point_list_json(const PointSet& points, const std::vector<VertexId>& ids);
+
 // Thrown for a problem in the command's arguments that CLI11 cannot see (e.g. an output extension).
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

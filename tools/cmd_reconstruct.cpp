@@ -116,14 +116,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["non_manifold_vertices"] = r.non_manifold_vertices;
     rep["uninterpolated_count"] = r.off_surface.size();
     rep["dominantly_interior_count"] = r.dominantly_interior;
-    nlohmann::json off = nlohmann::json::array();
-    for (VertexId v : r.off_surface)
-      off.push_back({{"id", v},
-                     {"input_index", points.first_input_index[v]},
-                     {"x", points.points[v].x},
-                     {"y", points.points[v].y},
-                     {"z", points.points[v].z}});
-    rep["uninterpolated"] = off;
+    rep["uninterpolated"] = point_list_json(points, r.off_surface);
     rep["mean_curvature_sum"] = r.mean_curvature;
     rep["closed"] = topo.closed;
     rep["manifold"] = topo.manifold;
@@ -183,14 +176,8 @@ int run_reconstruct(const ReconstructOptions& o) {
     rep["sculpted_triangles"] = r.sculpted;
     rep["boundary_vertices"] = r.polygon.size();
     rep["perimeter"] = r.perimeter;
-    nlohmann::json interior = nlohmann::json::array();
-    for (VertexId v : r.dominantly_interior)
-      interior.push_back({{"id", v},
-                          {"input_index", points.first_input_index[v]},
-                          {"x", points.points[v].x},
-                          {"y", points.points[v].y}});
     rep["dominantly_interior_count"] = r.dominantly_interior.size();
-    rep["dominantly_interior"] = interior;
+    rep["dominantly_interior"] = point_list_json(points, r.dominantly_interior);
     write_report(o.common.report_path, rep);
   }
   if (!o.common.quiet)

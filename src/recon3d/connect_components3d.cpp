@@ -11,21 +11,20 @@ namespace ishape {
 
 using geom::operator-;
 
-std::vector<std::uint32_t> label_regions(const LabelState3d& s, std::uint8_t outside,
-                                         std::uint32_t& count) {
-  const FlatDt3& dt = *s.dt;
+std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std::uint8_t> labels,
+                                         std::uint8_t outside, std::uint32_t& count) {
   std::vector<std::uint32_t> region(dt.num_cells(), kNone);
   std::vector<CellId> stack;
   count = 0;
   for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
-    if (s.outside[c0] != outside || region[c0] != kNone) continue;
+    if (labels[c0] != outside || region[c0] != kNone) continue;
     region[c0] = count;
     stack.assign(1, c0);
     while (!stack.empty()) {
       const CellId c = stack.back();
       stack.pop_back();
       for (CellId d : dt.cell_n[c])
-        if (s.outside[d] == outside && region[d] == kNone) region[d] = count, stack.push_back(d);
+        if (labels[d] == outside && region[d] == kNone) region[d] = count, stack.push_back(d);
     }
     ++count;
   }
@@ -45,7 +44,7 @@ class Joiner {
  public:
   Joiner(LabelState3d& s, std::uint8_t label) : s_(s), dt_(*s.dt), label_(label) {
     std::uint32_t count = 0;
-    region_ = label_regions(s, label, count);
+    region_ = label_regions(*s.dt, s.outside, label, count);
     parent_.resize(count);
     members_.resize(count);
     main_.assign(count, 0);
@@ -77,7 +76,7 @@ class Joiner {
       if (join(piece, r)) --needed;
     }
     std::uint32_t count = 0;
-    const auto region = label_regions(s_, label_, count);
+    const auto region = label_regions(dt_, s_.outside, label_, count);
     std::size_t cavities = 0;
     if (label_) {
       std::vector<std::uint8_t> main(count, 0);

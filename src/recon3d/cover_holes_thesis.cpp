@@ -2,33 +2,13 @@
 #include <queue>
 #include <set>
 
+#include "ishape/recon3d/connect_components3d.h"
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/label_state3d.h"
 
 namespace ishape {
 
 namespace {
-// Components of the non-outside cells (face-connected), numbered by smallest cell.
-std::vector<std::uint32_t> closed_components(const FlatDt3& dt, const std::vector<std::uint8_t>& outside,
-                                             std::uint32_t& count) {
-  std::vector<std::uint32_t> cc(dt.num_cells(), kNone);
-  std::vector<CellId> stack;
-  count = 0;
-  for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
-    if (outside[c0] || cc[c0] != kNone) continue;
-    cc[c0] = count;
-    stack.assign(1, c0);
-    while (!stack.empty()) {
-      const CellId c = stack.back();
-      stack.pop_back();
-      for (CellId d : dt.cell_n[c])
-        if (!outside[d] && cc[d] == kNone) cc[d] = count, stack.push_back(d);
-    }
-    ++count;
-  }
-  return cc;
-}
-
 // The disk grown from the loop, smallest key first, from `allowed` triangles; empty if it does
 // not close.
 std::vector<TriangleId> grow_disk(const FlatDt3& dt, const std::vector<EdgeId>& loop,
@@ -78,7 +58,7 @@ ThesisHoleCover cover_holes_thesis(const FlatDt3& dt, std::vector<std::uint8_t>&
     };
     auto surface = [&](TriangleId t) { return outside[dt.tri_c[t][0]] != outside[dt.tri_c[t][1]]; };
     std::uint32_t ncc = 0;
-    const std::vector<std::uint32_t> cc = closed_components(dt, outside, ncc);
+    const std::vector<std::uint32_t> cc = label_regions(dt, outside, 0, ncc);
     auto cc_of = [&](TriangleId t) {
       const auto& c = dt.tri_c[t];
       return cc[outside[c[0]] ? c[1] : c[0]];

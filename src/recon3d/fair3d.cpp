@@ -1,33 +1,11 @@
 #include "ishape/recon3d/fair3d.h"
 
 #include <deque>
-#include <optional>
 
-#include "ishape/recon3d/geometry3d.h"
 #include "ishape/recon3d/sculpt3d.h"
 
 namespace ishape {
 
-namespace {
-// H_e of a surface edge with exactly two surface triangles; 0 without any; nothing otherwise.
-std::optional<double> edge_curvature(const LabelState3d& s, EdgeId e) {
-  const FlatDt3& dt = *s.dt;
-  const VertexId x = dt.edge_v[e][0], y = dt.edge_v[e][1];
-  VertexId apex[2];
-  int k = 0;
-  for (TriangleId t : dt.triangles_around(e)) {
-    if (!s.on_surface(t)) continue;
-    if (k == 2) return std::nullopt;
-    for (VertexId w : dt.tri_v[t])
-      if (w != x && w != y) apex[k] = w;
-    ++k;
-  }
-  if (k == 0) return 0.0;
-  if (k == 1) return std::nullopt;
-  const auto& P = dt.points;
-  return geom::edge_mean_curvature(P[x], P[y], P[apex[0]], P[apex[1]]);
-}
-}  // namespace
 
 Fairing3d fair_3d(LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
@@ -78,14 +56,14 @@ Fairing3d fair_3d(LabelState3d& s) {
     double before = 0, after = 0;
     bool valid = true;
     for (EdgeId f : edges) {
-      const auto h = edge_curvature(s, f);
+      const auto h = surface_edge_curvature(s, f);
       if (!h) valid = false;
       else before += *h;
     }
     if (!valid) continue;
     s.outside[q] = !s.outside[q];
     for (EdgeId f : edges) {
-      const auto h = edge_curvature(s, f);
+      const auto h = surface_edge_curvature(s, f);
       if (!h) valid = false;
       else after += *h;
     }

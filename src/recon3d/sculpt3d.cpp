@@ -49,41 +49,34 @@ double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> ver
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   double sum = 0;
-  const auto& P = dt.points;
-  for (EdgeId e : edges) {
-    VertexId apex[2];
-    int k = 0;
-    for (TriangleId t : dt.triangles_around(e)) {
-      if (!s.on_surface(t)) continue;
-      if (k < 2)
-        for (VertexId w : dt.tri_v[t])
-          if (w != dt.edge_v[e][0] && w != dt.edge_v[e][1]) apex[k] = w;
-      ++k;
-    }
-    if (k == 2)
-      sum += geom::edge_mean_curvature(P[dt.edge_v[e][0]], P[dt.edge_v[e][1]], P[apex[0]], P[apex[1]]);
-  }
+  for (EdgeId e : edges) sum += surface_edge_curvature(s, e).value_or(0);
   return sum;
 }
 }  // namespace
 
+std::optional<double> surface_edge_curvature(const LabelState3d& s, EdgeId e) {
+  const FlatDt3& dt = *s.dt;
+  const VertexId x = dt.edge_v[e][0], y = dt.edge_v[e][1];
+  VertexId apex[2];
+  int k = 0;
+  for (TriangleId t : dt.triangles_around(e)) {
+    if (!s.on_surface(t)) continue;
+    if (k == 2) return std::nullopt;
+    for (VertexId w : dt.tri_v[t])
+      if (w != x && w != y) apex[k] = w;
+    ++k;
+  }
+  if (k == 0) return 0.0;
+  if (k == 1) return std::nullopt;
+  const auto& P = dt.points;
+  return geom::edge_mean_curvature(P[x], P[y], P[apex[0]], P[apex[1]]);
+}
+
 double surface_mean_curvature(const LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
-  const auto& P = dt.points;
   std::vector<double> h(dt.num_edges(), 0);  // per edge, then summed in edge order
-  parallel_for_range(dt.num_edges(), [&](std::size_t e) {
-    VertexId apex[2];
-    int k = 0;
-    for (TriangleId t : dt.triangles_around(EdgeId(e))) {
-      if (!s.on_surface(t)) continue;
-      if (k < 2)
-        for (VertexId w : dt.tri_v[t])
-          if (w != dt.edge_v[e][0] && w != dt.edge_v[e][1]) apex[k] = w;
-      ++k;
-    }
-    if (k == 2)
-      h[e] = geom::edge_mean_curvature(P[dt.edge_v[e][0]], P[dt.edge_v[e][1]], P[apex[0]], P[apex[1]]);
-  });
+  parallel_for_range(dt.num_edges(),
+                     [&](std::size_t e) { h[e] = surface_edge_curvature(s, EdgeId(e)).value_or(0); });
   double sum = 0;
   for (double x : h) sum += x;
   return sum;

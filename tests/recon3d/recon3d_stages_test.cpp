@@ -151,10 +151,10 @@ TEST(Recon3dStages, TwoSeparatePiecesAreJoined) {
     if (left == 0 || left == 4) s.outside[c] = 0;
   }
   std::uint32_t count = 0;
-  label_regions(s, 0, count);
+  label_regions(dt, s.outside, 0, count);
   ASSERT_EQ(count, 2u);
   const Connection3d r = connect_pieces_3d(s, 0);
-  label_regions(s, 0, count);
+  label_regions(dt, s.outside, 0, count);
   EXPECT_EQ(count, 1u);
   EXPECT_EQ(r.bridges, 1u);
   EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);

@@ -13,10 +13,10 @@ struct Connection3d {
   std::size_t refused = 0;       // bridges undone because the repair did not keep them
 };
 
-// Face-connected regions of the cells whose label is `outside`: per cell its region (kNone for
+// Face-connected regions of the cells whose label (in `labels`) is `outside`: per cell its region (kNone for
 // the other label), numbered in the order of their smallest cell.
-std::vector<std::uint32_t> label_regions(const LabelState3d& s, std::uint8_t outside,
-                                         std::uint32_t& count);
+std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std::uint8_t> labels,
+                                         std::uint8_t outside, std::uint32_t& count);
 
 // Joins the pieces of one label into one region (docs/decisions-3d-surface.md). Inside
 // (`outside` = 0): every face-connected inside region is a piece. Outside (`outside` = 1): the

@@ -1,6 +1,7 @@
 // include/ishape/recon3d/sculpt3d.h
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "ishape/recon3d/label_state3d.h"
@@ -28,7 +29,11 @@ struct Sculpture3d {
 // non-manifold or without surface); if both are, the one with the smaller local Σ H_e.
 Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall);
 
-// Σ H_e (mean curvature, thesis §5.4) over surface edges with exactly two surface triangles.
+// H_e (mean curvature, thesis §5.4) of edge e for the current surface: 0 without surface
+// triangles, nothing when it has one or more than two.
+std::optional<double> surface_edge_curvature(const LabelState3d& s, EdgeId e);
+
+// Σ H_e over surface edges with exactly two surface triangles.
 double surface_mean_curvature(const LabelState3d& s);
 
 }  // namespace ishape
