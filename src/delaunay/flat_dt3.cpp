@@ -73,28 +73,32 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
 void sort_cells_canonically(FlatDt3& out) {
   const VertexId n = out.num_vertices();
   const CellId nc = out.num_cells();
-  auto sorted = [&](CellId c) {
-    auto v = out.cell_v[c];
-    std::sort(v.begin(), v.end());
-    return v;
-  };
+  // Each cell's sorted tuple once; then a counting sort by the smallest vertex (never the
+  // infinite one) and a sort of each small bucket by the tuple.
+  std::vector<std::array<VertexId, 4>> key(nc);
+  parallel_for_range(nc, [&](std::size_t c) {
+    key[c] = out.cell_v[c];
+    std::sort(key[c].begin(), key[c].end());
+  });
   std::vector<CellId> start(std::size_t(n) + 1, 0), order(nc), rank(nc);
-  for (CellId c = 0; c < nc; ++c) ++start[sorted(c)[0] + 1];  // n is never the smallest
+  for (CellId c = 0; c < nc; ++c) ++start[key[c][0] + 1];
   for (VertexId v = 0; v < n; ++v) start[v + 1] += start[v];
   {
     std::vector<CellId> fill(start.begin(), start.end() - 1);
-    for (CellId c = 0; c < nc; ++c) order[fill[sorted(c)[0]]++] = c;
+    for (CellId c = 0; c < nc; ++c) order[fill[key[c][0]]++] = c;
   }
   parallel_for_range(n, [&](std::size_t v) {
     std::sort(order.begin() + start[v], order.begin() + start[v + 1],
-              [&](CellId a, CellId b) { return sorted(a) < sorted(b); });
+              [&](CellId a, CellId b) { return key[a] < key[b]; });
   });
+  std::vector<std::array<VertexId, 4>>().swap(key);
   parallel_for_range(nc, [&](std::size_t r) { rank[order[r]] = CellId(r); });
   std::vector<std::array<VertexId, 4>> cell_v(nc);
   std::vector<std::array<CellId, 4>> cell_n(nc);
-  parallel_for_range(nc, [&](std::size_t c) {
-    cell_v[rank[c]] = out.cell_v[c];
-    for (int i = 0; i < 4; ++i) cell_n[rank[c]][i] = rank[out.cell_n[c][i]];
+  parallel_for_range(nc, [&](std::size_t r) {
+    const CellId c = order[r];
+    cell_v[r] = out.cell_v[c];
+    for (int i = 0; i < 4; ++i) cell_n[r][i] = rank[out.cell_n[c][i]];
   });
   out.cell_v.swap(cell_v);
   out.cell_n.swap(cell_n);
@@ -154,32 +158,29 @@ void build_incidences(FlatDt3& out) {
   // Edges and the triangles around them from the (a, b, triangle) incidences, bucketed by a
   // (counting sort), each small bucket ordered by (b, triangle): runs of equal pairs are the
   // edges, in (a, b) order, with their triangles.
-  struct Incidence {
-    VertexId b;
-    TriangleId t;
-    std::uint32_t slot;  // which edge of t: 0 = v0v1, 1 = v0v2, 2 = v1v2
-  };
+  // An incidence packed as b << 32 | t, so buckets sort as plain integers; which edge of t it is
+  // follows from t's vertices.
   std::vector<std::uint32_t> bucket(std::size_t(n) + 1, 0);
   for (const auto& v : out.tri_v) bucket[v[0] + 1] += 2, bucket[v[1] + 1] += 1;
   for (VertexId v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
-  std::vector<Incidence> inc(bucket[n]);
+  std::vector<std::uint64_t> inc(bucket[n]);
   {
     std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
     for (TriangleId t = 0; t < nt; ++t) {
       const auto& v = out.tri_v[t];
-      inc[fill[v[0]]++] = {v[1], t, 0};
-      inc[fill[v[0]]++] = {v[2], t, 1};
-      inc[fill[v[1]]++] = {v[2], t, 2};
+      inc[fill[v[0]]++] = std::uint64_t(v[1]) << 32 | t;
+      inc[fill[v[0]]++] = std::uint64_t(v[2]) << 32 | t;
+      inc[fill[v[1]]++] = std::uint64_t(v[2]) << 32 | t;
     }
   }
+  auto b_of = [](std::uint64_t x) { return VertexId(x >> 32); };
+  auto t_of = [](std::uint64_t x) { return TriangleId(x & 0xffffffffu); };
   std::vector<EdgeId> edges_in(std::size_t(n) + 1, 0);  // distinct b per bucket
   parallel_for_range(n, [&](std::size_t a) {
-    auto first = inc.begin() + bucket[a], last = inc.begin() + bucket[a + 1];
-    std::sort(first, last, [](const Incidence& x, const Incidence& y) {
-      return x.b != y.b ? x.b < y.b : x.t < y.t;
-    });
+    const auto first = inc.begin() + bucket[a], last = inc.begin() + bucket[a + 1];
+    std::sort(first, last);
     EdgeId count = 0;
-    for (auto it = first; it != last; ++it) count += it == first || it->b != (it - 1)->b;
+    for (auto it = first; it != last; ++it) count += it == first || b_of(*it) != b_of(*(it - 1));
     edges_in[a + 1] = count;
   });
   for (VertexId v = 0; v < n; ++v) edges_in[v + 1] += edges_in[v];
@@ -191,13 +192,15 @@ void build_incidences(FlatDt3& out) {
   parallel_for_range(n, [&](std::size_t a) {
     EdgeId e = edges_in[a];
     for (std::uint32_t i = bucket[a]; i < bucket[a + 1]; ++i) {
-      if (i > bucket[a] && inc[i].b != inc[i - 1].b) ++e;
-      if (i == bucket[a] || inc[i].b != inc[i - 1].b) {
-        out.edge_v[e] = {VertexId(a), inc[i].b};
-        out.edge_tri_begin[e] = i;
-      }
-      out.tri_e[inc[i].t][inc[i].slot] = e;
-      out.edge_tris[i] = inc[i].t;
+      const VertexId b = b_of(inc[i]);
+      const TriangleId t = t_of(inc[i]);
+      const bool fresh = i == bucket[a] || b != b_of(inc[i - 1]);
+      if (fresh && i > bucket[a]) ++e;
+      if (fresh) out.edge_v[e] = {VertexId(a), b}, out.edge_tri_begin[e] = i;
+      const auto& v = out.tri_v[t];
+      const int slot = v[0] == a ? (v[1] == b ? 0 : 1) : 2;  // 0 = v0v1, 1 = v0v2, 2 = v1v2
+      out.tri_e[t][slot] = e;
+      out.edge_tris[i] = t;
     }
   });
   out.edge_tri_begin[ne] = std::uint32_t(inc.size());
