@@ -1,5 +1,7 @@
 #include "ishape/recon3d/expose_vertices3d.h"
 
+#include "ishape/recon3d/extract_surface.h"
+
 #include <algorithm>
 
 namespace ishape {
@@ -31,9 +33,10 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
   std::vector<std::array<VertexId, 2>> scratch;
   std::size_t moved = 0;
+  std::vector<VertexId> off = vertices_off_surface(s);  // only these can change here
   for (bool again = true; again;) {
     again = false;
-    for (VertexId v = 0; v < dt.num_vertices(); ++v) {
+    for (VertexId v : off) {
       if (surface_fan_status(s, v, scratch) != FanStatus::none) continue;
       // All cells around v have one label: buried (inside) or floating (outside). The cells to
       // move take the other label.
