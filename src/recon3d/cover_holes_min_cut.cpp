@@ -65,13 +65,19 @@ std::vector<std::uint8_t> CutGraph::source_side(std::uint32_t s, std::uint32_t t
   std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ends);
   std::vector<Graph::edge_descriptor> descriptor(m);
   for (auto e : boost::make_iterator_range(boost::edges(g))) descriptor[get(boost::edge_index, g, e)] = e;
-  std::vector<Capacity> capacity(m), residual(m);
+  std::vector<Capacity> capacity(m);
   std::vector<Graph::edge_descriptor> reverse(m);
   for (std::uint32_t i = 0; i < m; ++i) {
     const Arc& a = arcs_[order[i]];
     capacity[i] = a.capacity;
     reverse[i] = descriptor[position[a.twin]];
   }
+  // The input lists are not needed by the solver: free them before it runs (peak memory).
+  std::vector<Arc>().swap(arcs_);
+  std::vector<std::uint32_t>().swap(order);
+  std::vector<std::uint32_t>().swap(position);
+  std::vector<Graph::edge_descriptor>().swap(descriptor);
+  std::vector<Capacity> residual(m);
   const auto edge_ix = get(boost::edge_index, g);
   const auto vertex_ix = get(boost::vertex_index, g);
   std::vector<boost::default_color_type> color(nodes_);
