@@ -230,3 +230,48 @@ TEST(Recon3dStages, FairingLowersMeanCurvatureAndKeepsAManifold) {
 }
 
 }  // namespace ishape
+
+namespace ishape {
+
+// Two separate objects: joined into one surface by default, kept apart with connect = false
+// (`--keep-pieces`).
+TEST(Recon3dStages, SeparateObjectsAreJoinedUnlessPiecesAreKept) {
+  std::vector<Point3> p;
+  const int n = 200;
+  for (double shift : {0.0, 3.0})
+    for (int i = 0; i < n; ++i) {
+      const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(1 - z * z), a = 2.399963229728653 * i;
+      p.push_back({shift + r * std::cos(a), r * std::sin(a), z});
+    }
+  const FlatDt3 dt = delaunay_3d(canonicalize(p, 3).points, 1);
+  auto pieces = [&](bool connect) {
+    Reconstruct3dOptions o;
+    o.connect = connect;
+    StageTimer timer;
+    const Reconstruction3d r = reconstruct_3d(dt, o, timer);
+    EXPECT_EQ(r.non_manifold_vertices, 0u);
+    EXPECT_TRUE(r.off_surface.empty());
+    // Count edge-connected pieces of the result from its faces alone.
+    std::map<std::pair<VertexId, VertexId>, std::vector<std::size_t>> by_edge;
+    for (std::size_t k = 0; k < r.faces.size(); ++k)
+      for (int i = 0; i < 3; ++i) {
+        VertexId a = r.faces[k][i], b = r.faces[k][(i + 1) % 3];
+        by_edge[{std::min(a, b), std::max(a, b)}].push_back(k);
+      }
+    std::vector<std::size_t> parent(r.faces.size());
+    for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = k;
+    auto find = [&](std::size_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& [e, fs] : by_edge)
+      for (std::size_t f : fs) parent[find(f)] = find(fs[0]);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < parent.size(); ++k) count += find(k) == k;
+    return count;
+  };
+  EXPECT_EQ(pieces(false), 2u);
+  EXPECT_EQ(pieces(true), 1u);
+}
+
+}  // namespace ishape
