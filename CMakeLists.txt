@@ -97,6 +97,7 @@ add_executable(ishape
   tools/cmd_bc0.cpp
   tools/cmd_inspect.cpp
   tools/cmd_sample.cpp
+  tools/cmd_check.cpp
   tools/cli_common.cpp)
 target_link_libraries(ishape PRIVATE ishape_recon2d ishape_recon3d ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 

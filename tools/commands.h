@@ -13,5 +13,6 @@ Subcommand add_reconstruct(CLI::App& app);
 Subcommand add_bc0(CLI::App& app);
 Subcommand add_inspect(CLI::App& app);
 Subcommand add_sample(CLI::App& app);
+Subcommand add_check(CLI::App& app);
 
 }  // namespace ishape::cli

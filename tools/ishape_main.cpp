@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
                "through the points, with no parameters to tune"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ishape 0.1.0");
-  const std::vector<Subcommand> commands = {add_reconstruct(app), add_bc0(app), add_inspect(app), add_sample(app)};
+  const std::vector<Subcommand> commands = {add_reconstruct(app), add_bc0(app), add_inspect(app), add_sample(app),
+                                             add_check(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -182,6 +182,33 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
   EXPECT_EQ(slurp(dir() + "/c.obj"), slurp(dir() + "/d.obj"));
 }
 
+TEST(CliErrors, CheckComparesConfigurations) {
+  std::string text;
+  std::uint64_t s = 11;
+  for (int i = 0; i < 800; ++i) {  // a noisy sphere
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    const double t = 6.283185307179586 * double(s >> 11) * 0x1.0p-53;
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    const double z = 2 * double(s >> 11) * 0x1.0p-53 - 1, r = std::sqrt(1 - z * z);
+    text += std::to_string(r * std::cos(t)) + " " + std::to_string(r * std::sin(t)) + " " + std::to_string(z) + "\n";
+  }
+  const std::string in = file("check.xyz", text);
+  Result r = run("check " + in + " --threads 1,2 --shuffle 1 -q --report " + dir() + "/check.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::ifstream rep(dir() + "/check.json");
+  const std::string json((std::istreambuf_iterator<char>(rep)), {});
+  EXPECT_NE(json.find("\"agree\": true"), std::string::npos) << json;
+  std::size_t configurations = 0;
+  for (std::size_t at = json.find("\"surface_hash\""); at != std::string::npos;
+       at = json.find("\"surface_hash\"", at + 1))
+    ++configurations;
+  EXPECT_EQ(configurations, 4u) << json;
+  r = run("check " + dir() + "/missing.xyz -q");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(run("check " + in + " --threads 0").code, 2);
+}
+
 TEST(CliErrors, UsageErrorsExitWithTwo) {
   const std::string in = file("ok.xy", "0 0\n1 0\n0 1\n1 1\n");
   EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.png").code, 2);

@@ -25,6 +25,20 @@ class SimplexSetHash {
     sum_ += h;
     ++count_;
   }
+  // An oriented simplex (a face with its winding, a directed edge): the vertices in their cyclic
+  // order from the lexicographically smallest, so a reversed face hashes differently.
+  template <std::size_t K>
+  void add_oriented(std::array<Point3, K> vertices) {
+    std::rotate(vertices.begin(),
+                std::min_element(vertices.begin(), vertices.end(),
+                                 [](const Point3& a, const Point3& b) { return lex_less(a, b); }),
+                vertices.end());
+    std::uint64_t h = 0x13198a2e03707344ull ^ K;
+    for (const Point3& p : vertices)
+      for (double c : {p.x, p.y, p.z}) h = mix(h ^ std::bit_cast<std::uint64_t>(c + 0.0));
+    sum_ += h;
+    ++count_;
+  }
   std::uint64_t value() const { return sum_; }
   std::uint64_t count() const { return count_; }
 

@@ -1,0 +1,199 @@
+// ishape check IN [--threads 1,2] [--shuffle K]: runs the pipeline in several configurations, each
+// in a fresh process of its own, and compares the order-independent hashes of BC0 and of the
+// result. People run it on their own data before they trust a configuration; any difference is a
+// bug in ishape, reported with a non-zero exit.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "ishape/core/canonical_hash.h"
+#include "ishape/delaunay/flat_dt2.h"
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/recon2d/bc0_2d.h"
+#include "ishape/recon2d/reconstruct2d.h"
+#include "ishape/recon3d/reconstruct3d.h"
+#include "ishape/synth/curves2d.h"
+
+namespace ishape::cli {
+
+namespace {
+struct CheckOptions {
+  std::string input, bc0 = "local";
+  std::vector<int> threads{1, 2};
+  int shuffles = 1;
+  std::string run_one;  // internal: "THREADS:ORDER", one configuration in this process
+  CommonOptions common;
+};
+
+long peak_rss_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
+  return 0;
+}
+
+std::string hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
+  return buf;
+}
+
+// One configuration: `order` 0 keeps the points as read, k > 0 shuffles them (seed k) before
+// they are put in canonical order. Prints one JSON line.
+int run_one(const CheckOptions& o, int threads, int order) {
+  const ThreadLimit limit(threads);
+  StageTimer timer;
+  const auto begin = std::chrono::steady_clock::now();
+  PointSet points = load_points(o.input, timer);
+  if (order > 0) {
+    std::vector<Point3> p = points.points;
+    std::uint64_t state = std::uint64_t(order);
+    for (std::size_t i = p.size(); i > 1; --i)
+      std::swap(p[i - 1], p[std::size_t(synth::uniform01(state) * double(i))]);
+    points = canonicalize(std::move(p), points.dim);
+  }
+  const Bc0Kind kind = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
+  SimplexSetHash bc0, surface;
+  std::size_t bc0_count = 0, surface_count = 0;
+  const auto& P = points.points;
+  if (points.dim == 3) {
+    const FlatDt3 dt = with_file(o.input, [&] { return delaunay_3d(P, threads); });
+    Reconstruct3dOptions options;
+    options.bc0 = kind;
+    const Reconstruction3d r = reconstruct_3d(dt, options, timer);
+    for (TriangleId t : r.bc0) {
+      const auto& v = dt.tri_v[t];
+      bc0.add(std::array<Point3, 3>{P[v[0]], P[v[1]], P[v[2]]});
+    }
+    for (const auto& f : r.faces) surface.add_oriented(std::array<Point3, 3>{P[f[0]], P[f[1]], P[f[2]]});
+    bc0_count = r.bc0.size(), surface_count = r.faces.size();
+  } else {
+    const FlatDt2 dt = with_file(o.input, [&] { return delaunay_2d(xy_of(points)); });
+    const Reconstruction2d r = reconstruct_2d(dt, kind, timer);
+    for (const auto& e : vertex_pairs(dt, r.bc0)) bc0.add(std::array<Point3, 2>{P[e[0]], P[e[1]]});
+    for (std::size_t i = 0; i < r.polygon.size(); ++i)
+      surface.add_oriented(
+          std::array<Point3, 2>{P[r.polygon[i]], P[r.polygon[(i + 1) % r.polygon.size()]]});
+    bc0_count = r.bc0.size(), surface_count = r.polygon.size();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  const nlohmann::json line{{"threads", threads},         {"order", order},
+                            {"bc0_hash", hex(bc0.value())}, {"bc0_simplices", bc0_count},
+                            {"surface_hash", hex(surface.value())},
+                            {"surface_simplices", surface_count},
+                            {"seconds", seconds},         {"peak_bytes", peak_rss_bytes()}};
+  std::printf("%s\n", line.dump().c_str());
+  return kOk;
+}
+
+// A configuration's process failed; it has printed its own one-line error.
+struct ConfigurationFailed {
+  int code;
+};
+
+// Runs this program again for one configuration and returns its JSON line (or throws).
+nlohmann::json spawn(const CheckOptions& o, int threads, int order) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("check: cannot create a pipe");
+  const std::string one = std::to_string(threads) + ":" + std::to_string(order);
+  std::vector<std::string> args{"ishape", "check", o.input, "--bc0", o.bc0, "--run-one", one, "--quiet"};
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("check: cannot start a process");
+  if (pid == 0) {
+    close(fd[0]);
+    dup2(fd[1], STDOUT_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (WIFEXITED(status) && WEXITSTATUS(status) != 127) throw ConfigurationFailed{WEXITSTATUS(status)};
+    throw std::runtime_error("check: the configuration threads " + std::to_string(threads) +
+                             ", order " + std::to_string(order) + " did not run to its end");
+  }
+  return nlohmann::json::parse(text);
+}
+
+int run_check(const CheckOptions& o) {
+  if (!o.run_one.empty()) {
+    const auto colon = o.run_one.find(':');
+    return run_one(o, std::stoi(o.run_one.substr(0, colon)), std::stoi(o.run_one.substr(colon + 1)));
+  }
+  // No TBB in this process: every configuration is a fresh process of its own (also for its peak
+  // memory), started from here.
+  std::vector<nlohmann::json> rows;
+  for (int threads : o.threads)
+    for (int order = 0; order <= o.shuffles; ++order) {
+      if (!o.common.quiet)
+        std::fprintf(stderr, "ishape check: threads %d, %s...\n", threads,
+                     order == 0 ? "points as read" : ("shuffle " + std::to_string(order)).c_str());
+      try {
+        rows.push_back(spawn(o, threads, order));
+      } catch (const ConfigurationFailed& f) {
+        return f.code;  // its one-line error is already on stderr
+      }
+    }
+  bool same = true;
+  for (const auto& r : rows)
+    same = same && r["bc0_hash"] == rows[0]["bc0_hash"] && r["surface_hash"] == rows[0]["surface_hash"];
+  std::printf("%-8s %-12s %-18s %-18s %10s %12s\n", "threads", "order", "BC0 hash", "result hash", "seconds",
+              "peak MB");
+  for (const auto& r : rows) {
+    const int order = r["order"];
+    std::printf("%-8d %-12s %-18s %-18s %10.3f %12.1f\n", int(r["threads"]),
+                order == 0 ? "as read" : ("shuffle " + std::to_string(order)).c_str(),
+                std::string(r["bc0_hash"]).c_str(), std::string(r["surface_hash"]).c_str(),
+                double(r["seconds"]), double(r["peak_bytes"]) / 1e6);
+  }
+  std::printf("%s: %zu configurations, %s\n", o.input.c_str(), rows.size(),
+              same ? "all agree" : "RESULTS DIFFER (a bug in ishape: please report it with this input)");
+  if (!o.common.report_path.empty()) {
+    nlohmann::json rep{{"command", "check"}, {"input", o.input}, {"bc0_definition", o.bc0},
+                       {"configurations", rows}, {"agree", same}};
+    write_report(o.common.report_path, rep);
+  }
+  return same ? kOk : kInternal;
+}
+}  // namespace
+
+Subcommand add_check(CLI::App& app) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "check",
+      "runs the reconstruction in several configurations (thread counts, shuffled input), each in "
+      "its own process, and compares the order-independent hashes of BC0 and of the result; exits "
+      "with 4 if any differ");
+  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
+  sub->add_option("--threads", o->threads, "thread counts to run, e.g. 1,2 (default)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1024));
+  sub->add_option("--shuffle", o->shuffles, "shuffled copies of the input per thread count (default 1)")
+      ->check(CLI::Range(0, 100));
+  sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy")
+      ->check(CLI::IsMember({"local", "greedy"}));
+  sub->add_option("--run-one", o->run_one, "internal: run one configuration THREADS:ORDER")
+      ->group("");
+  // Not the common --threads: here it is a list.
+  sub->add_option("--report", o->common.report_path, "write every configuration's figures as JSON");
+  sub->add_flag("--quiet,-q", o->common.quiet, "print nothing but the table and errors");
+  return {sub, [o] { return run_check(*o); }};
+}
+
+}  // namespace ishape::cli
