@@ -5,13 +5,19 @@
 
 namespace ishape {
 
-Inflation3d inflate_3d(LabelState3d& s) {
+Inflation3d inflate_3d(LabelState3d& s, const std::vector<VertexId>* candidates) {
   const FlatDt3& dt = *s.dt;
   const VertexId n = dt.num_vertices();
   Inflation3d r;
   std::vector<std::array<VertexId, 2>> scratch;
   std::vector<std::uint8_t> bad(n, 0);
-  for (VertexId v : non_manifold_vertices(s)) bad[v] = 1, ++r.non_manifold_before;
+  if (candidates) {
+    for (VertexId v : *candidates)
+      if (!bad[v] && surface_fan_status(s, v, scratch) == FanStatus::non_manifold)
+        bad[v] = 1, ++r.non_manifold_before;
+  } else {
+    for (VertexId v : non_manifold_vertices(s)) bad[v] = 1, ++r.non_manifold_before;
+  }
   // Σλ over the cell's facets on the surface, or -1 when it is no candidate.
   auto priority = [&](CellId q) -> double {
     if (!s.outside[q] || dt.is_infinite(q)) return -1;

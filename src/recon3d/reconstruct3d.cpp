@@ -59,7 +59,7 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   // Star repair first, then the thesis' inflating for whatever it left (decisions-3d-surface.md).
   timer.start("inflating");
   r.repair = repair_stars_3d(s);
-  r.inflation = inflate_3d(s);
+  r.inflation = inflate_3d(s, &r.repair.given_up);
   if (stop_here(Stage3d::inflating)) return finish();
   timer.start("sculpturing");
   r.sculpture = sculpt_3d(s, wall);

@@ -51,6 +51,7 @@ StarRepair3d& StarRepair3d::operator+=(const StarRepair3d& o) {
   cells_to_outside += o.cells_to_outside;
   cells_to_inside += o.cells_to_inside;
   vertices_given_up = o.vertices_given_up;  // what the last pass left
+  given_up = o.given_up;
   changed.insert(changed.end(), o.changed.begin(), o.changed.end());
   return *this;
 }
@@ -89,6 +90,7 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     work.erase(work.begin());
     if (++visits[v] > kMaxVisits) {
       ++r.vertices_given_up;
+      r.given_up.push_back(v);
       continue;
     }
     std::vector<CellId> changed;
@@ -129,8 +131,10 @@ namespace {
 StarRepair3d two_passes(LabelState3d& s, std::span<const VertexId> seeds, bool all_vertices) {
   const FlatDt3& dt = *s.dt;
   StarRepair3d r = repair_stars_3d(s, true, seeds, all_vertices);
-  std::vector<VertexId> again(seeds.begin(), seeds.end());
-  if (all_vertices) again = non_manifold_vertices(s);
+  // Only the vertices the first pass gave up on, and those of the cells it changed, can be
+  // non-manifold now.
+  std::vector<VertexId> again(r.given_up.begin(), r.given_up.end());
+  if (!all_vertices) again.insert(again.end(), seeds.begin(), seeds.end());
   for (CellId c : r.changed)
     for (VertexId w : dt.cell_v[c]) again.push_back(w);
   std::sort(again.begin(), again.end());

@@ -1,6 +1,7 @@
 // include/ishape/recon3d/inflate3d.h
 #pragma once
 #include <cstddef>
+#include <vector>
 
 #include "ishape/recon3d/label_state3d.h"
 
@@ -16,6 +17,8 @@ struct Inflation3d {
 // outside finite cell with such a vertex and at least one facet on the surface moves inside —
 // the one with the largest Σλ over its surface facets first (ALGORITHMS.md §3.6: smallest-first
 // cascades), ties by cell id. Priorities are re-checked lazily.
-Inflation3d inflate_3d(LabelState3d& s);
+// `candidates`: when given, the only vertices that may be non-manifold (e.g. what a repair left),
+// so no scan of all vertices is needed.
+Inflation3d inflate_3d(LabelState3d& s, const std::vector<VertexId>* candidates = nullptr);
 
 }  // namespace ishape

@@ -13,6 +13,7 @@ struct StarRepair3d {
   std::size_t group_flips = 0;
   std::size_t cells_to_outside = 0, cells_to_inside = 0;
   std::size_t vertices_given_up = 0;  // still non-manifold after kMaxVisits visits
+  std::vector<VertexId> given_up;     // those vertices (of the last pass)
   std::vector<CellId> changed;        // cells whose label changed, in order (may repeat)
   StarRepair3d& operator+=(const StarRepair3d& o);
 };
