@@ -138,20 +138,21 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     small_facet[q] = std::int8_t(best);
     return best;
   };
-  auto separates = [&](TriangleId t, int a) {
-    const auto& c = dt.tri_c[t];
-    return (label[c[0]] == a) != (label[c[1]] == a);
-  };
+  // The cells around a vertex (or an edge) are connected through its triangles, so it lies on
+  // component a's boundary exactly when some of them are in a and some are not.
   auto vertex_on_boundary = [&](VertexId v, int a) {
-    bool on = false;
-    for_each_triangle_at(dt, v, [&](TriangleId t) { on = on || separates(t, a); });
-    return on;
+    bool in = false, out = false;
+    for (CellId c : dt.cells_around(v)) (label[c] == a ? in : out) = true;
+    return in && out;
   };
   auto edge_on_boundary = [&](VertexId x, VertexId y, int a) {
-    const EdgeId e = find_edge(dt, x, y);
-    for (TriangleId t : dt.triangles_around(e))
-      if (separates(t, a)) return true;
-    return false;
+    bool in = false, out = false;
+    for (CellId c : dt.cells_around(x)) {
+      const auto& v = dt.cell_v[c];
+      if (v[0] != y && v[1] != y && v[2] != y && v[3] != y) continue;
+      (label[c] == a ? in : out) = true;
+    }
+    return in && out;
   };
   // Priority of moving bubble cell q into component a: λ of its largest shared facet, or < 0.
   auto priority = [&](CellId q, int a) -> double {
