@@ -7,16 +7,49 @@
 namespace ishape {
 
 namespace {
-// Gives `cells` the label `to` if that brings `v` onto the surface and leaves every vertex of
-// them manifold; otherwise restores them.
+// V - E + F of the surface elements of the given cells (their vertices, edges and facets): only
+// these change when the cells change label, so the difference before and after is the change of
+// the surface's Euler characteristic.
+long euler_part(const LabelState3d& s, const std::vector<CellId>& cells,
+                std::vector<std::array<VertexId, 2>>& scratch) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<VertexId> vs;
+  std::vector<EdgeId> es;
+  std::vector<TriangleId> ts;
+  for (CellId c : cells)
+    for (int i = 0; i < 4; ++i) {
+      if (dt.cell_v[c][i] != dt.infinite_vertex()) vs.push_back(dt.cell_v[c][i]);
+      const TriangleId t = dt.cell_t[c][i];
+      if (t == kNone) continue;
+      ts.push_back(t);
+      for (EdgeId e : dt.tri_e[t]) es.push_back(e);
+    }
+  for (auto* v : {&vs}) std::sort(v->begin(), v->end()), v->erase(std::unique(v->begin(), v->end()), v->end());
+  std::sort(es.begin(), es.end()), es.erase(std::unique(es.begin(), es.end()), es.end());
+  std::sort(ts.begin(), ts.end()), ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  long chi = 0;
+  for (VertexId v : vs) chi += surface_fan_status(s, v, scratch) != FanStatus::none;
+  for (EdgeId e : es) {
+    bool on = false;
+    for (TriangleId t : dt.triangles_around(e)) on = on || s.on_surface(t);
+    chi -= on;
+  }
+  for (TriangleId t : ts) chi += s.on_surface(t);
+  return chi;
+}
+
+// Gives `cells` the label `to` if that brings `v` onto the surface, leaves every vertex of them
+// manifold and keeps the surface's topology (Euler characteristic); otherwise restores them.
 bool try_expose(LabelState3d& s, VertexId v, const std::vector<CellId>& cells, std::uint8_t to,
                 std::vector<std::array<VertexId, 2>>& scratch) {
   const FlatDt3& dt = *s.dt;
+  const long before = euler_part(s, cells, scratch);
   for (CellId c : cells) s.outside[c] = to;
   bool ok = surface_fan_status(s, v, scratch) == FanStatus::one_fan;
   for (CellId c : cells)
     for (VertexId w : dt.cell_v[c])
       ok = ok && (w == dt.infinite_vertex() || surface_fan_status(s, w, scratch) == FanStatus::one_fan);
+  ok = ok && euler_part(s, cells, scratch) == before;
   if (!ok)
     for (CellId c : cells) s.outside[c] = !to;
   return ok;
