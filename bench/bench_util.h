@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "ishape/core/process_info.h"
+
 namespace ishape::bench {
 
 using Clock = std::chrono::steady_clock;
@@ -23,15 +25,6 @@ inline double seconds_since(Clock::time_point t) {
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-// Peak resident memory of this process (VmHWM).
-inline long peak_rss_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
-  return 0;
 }
 
 struct Measure {
@@ -54,11 +47,7 @@ Measure in_child(F f) {
     _exit(0);
   }
   close(fd[1]);
-  std::string text;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
-  close(fd[0]);
+  const std::string text = read_until_closed(fd[0]);
   waitpid(pid, nullptr, 0);
   Measure m;
   std::size_t pos = 0;

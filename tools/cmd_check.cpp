@@ -7,12 +7,12 @@
 
 #include <cinttypes>
 #include <cstdio>
-#include <fstream>
 #include <thread>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "ishape/core/canonical_hash.h"
+#include "ishape/core/process_info.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/recon2d/bc0_2d.h"
@@ -30,14 +30,6 @@ struct CheckOptions {
   std::string run_one;  // internal: "THREADS:ORDER", one configuration in this process
   CommonOptions common;
 };
-
-long peak_rss_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
-  return 0;
-}
 
 std::string hex(std::uint64_t h) {
   char buf[17];
@@ -116,11 +108,7 @@ nlohmann::json spawn(const CheckOptions& o, int threads, int order) {
     _exit(127);
   }
   close(fd[1]);
-  std::string text;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof buf)) > 0) text.append(buf, std::size_t(n));
-  close(fd[0]);
+  const std::string text = read_until_closed(fd[0]);
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -1,0 +1,13 @@
+// include/ishape/core/process_info.h
+#pragma once
+#include <string>
+
+namespace ishape {
+
+// Peak resident memory of this process in bytes (VmHWM), 0 where /proc is not available.
+long peak_rss_bytes();
+
+// Everything readable from a file descriptor until end of file (a child's pipe); closes it.
+std::string read_until_closed(int fd);
+
+}  // namespace ishape
