@@ -30,31 +30,32 @@ struct Reconstruct3dOptions {
   HoleCover holes = HoleCover::min_cut;
   Stage3d stop_after = Stage3d::fairing;
   bool fairing = false;  // Algorithm 10; off by default (docs/decisions-3d-surface.md)
-  bool connect = true;  // join inside pieces and outside cavities (docs/decisions-3d-surface.md)
+  bool connect = true;   // join inside pieces and outside cavities (ditto)
 };
 
 struct Reconstruction3d {
   std::vector<TriangleId> bc0;                  // sorted
   HoleCover3d cover;                            // --holes cut
   ThesisHoleCover thesis_cover;                 // --holes thesis
-  StarRepair3d repair;              // before inflating
+  StarRepair3d repair;                          // before inflating
   Inflation3d inflation;
   Sculpture3d sculpture;
   StarRepair3d repair_after_sculpturing;
   Connection3d inside_pieces, cavities;
-  std::size_t exposed = 0;          // cells moved outside to bring buried points to the surface
+  std::size_t exposed = 0;                      // cells that changed to bring points to the surface
   Fairing3d fairing;
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
   std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
   std::size_t dominantly_interior = 0;          // of them, those with only inside cells around
-  std::size_t non_manifold_vertices = 0;        // of the result (0 after inflating)
+  std::size_t non_manifold_vertices = 0;        // of the result (0 after the full pipeline)
   double mean_curvature = 0;                    // Σ H_e of the result
 };
 
 // The 3D boundary construction (thesis chapter 5, ALGORITHMS.md §3) on a Delaunay triangulation:
 // BC0 -> hull-hole cover -> flood from infinity -> star repair and inflating -> sculpturing and
 // membranes -> joining pieces, exposing buried points -> fairing (optional).
-// Stage timings go to `timer` under the names of stage_3d_name.
+// Stage timings go to `timer` under the names of stage_3d_name (plus "extract"); the Delaunay
+// stage is the caller's.
 Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& options,
                                 StageTimer& timer);
 
