@@ -112,6 +112,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     if (o.fairing)
       rep["fairing_flips"] = r.fairing.flips, rep["mean_curvature_before_fairing"] = r.fairing.mean_curvature_before,
       rep["mean_curvature_after_fairing"] = r.fairing.mean_curvature_after;
+    rep["final_repair_flips"] = r.final_repair.group_flips;
     rep["faces"] = r.faces.size();
     rep["non_manifold_vertices"] = r.non_manifold_vertices;
     rep["uninterpolated_count"] = r.off_surface.size();

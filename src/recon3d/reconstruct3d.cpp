@@ -33,6 +33,13 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   LabelState3d s{&dt, {}};
   auto finish = [&] {
     timer.start("extract");
+    // The output must never have a non-manifold vertex: should a last stage have left one (none
+    // does on any input measured), repair once more.
+    r.non_manifold_vertices = non_manifold_vertices(s).size();
+    if (r.non_manifold_vertices > 0 && o.stop_after >= Stage3d::sculpturing) {
+      r.final_repair = repair_stars_3d(s);
+      r.non_manifold_vertices = non_manifold_vertices(s).size();
+    }
     r.faces = extract_surface(s);
     r.off_surface = vertices_off_surface(s);
     for (VertexId v : r.off_surface) {
@@ -40,7 +47,6 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
       for (CellId c : dt.cells_around(v)) inside = inside && !s.outside[c];
       r.dominantly_interior += inside;
     }
-    r.non_manifold_vertices = non_manifold_vertices(s).size();
     r.mean_curvature = surface_mean_curvature(s);
     timer.stop();
     return r;

@@ -44,6 +44,7 @@ struct Reconstruction3d {
   Connection3d inside_pieces, cavities;
   std::size_t exposed = 0;                      // cells that changed to bring points to the surface
   Fairing3d fairing;
+  StarRepair3d final_repair;                    // only if something was left non-manifold
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
   std::vector<VertexId> off_surface;            // vertices on no face (uninterpolated), sorted
   std::size_t dominantly_interior = 0;          // of them, those with only inside cells around
