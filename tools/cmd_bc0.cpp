@@ -123,7 +123,7 @@ Subcommand add_bc0(CLI::App& app) {
       "bc0",
       "the Minimum Boundary Complex only. 2D: .obj (vertices + 'l' edges) or .svg; 3D: .ply "
       "(binary, per-face 'deflated', per-vertex 'umbrellas'), .off, .obj");
-  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
+  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .las .ply .off .obj")->required();
   sub->add_option("-o,--output", o->output, "result file (2D: .obj .svg; 3D: .ply .off .obj)")->required();
   sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1)")
       ->check(CLI::IsMember({"local", "greedy"}));

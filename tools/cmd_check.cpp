@@ -168,7 +168,7 @@ Subcommand add_check(CLI::App& app) {
       "runs the reconstruction in several configurations (thread counts, shuffled input), each in "
       "its own process, and compares the order-independent hashes of BC0 and of the result; exits "
       "with 4 if any differ");
-  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
+  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .las .ply .off .obj")->required();
   sub->add_option("--threads", o->threads, "thread counts to run, e.g. 1,2 (default)")
       ->delimiter(',')
       ->check(CLI::Range(1, 1024));

@@ -198,7 +198,7 @@ Subcommand add_reconstruct(CLI::App& app) {
       "the intrinsic shape: a closed boundary through the points. 2D: one polygon, .obj "
       "(vertices + one closed 'l' polyline), .xy (points in boundary order), .svg (drawing). "
       "3D: a closed, oriented triangle mesh, .ply (binary), .off, .obj");
-  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .ply .off")->required();
+  sub->add_option("input", o->input, "points: .xy .xyz .pts .txt .las .ply .off .obj")->required();
   sub->add_option("-o,--output", o->output, "result file (2D: .obj .xy .svg; 3D: .ply .off .obj)")
       ->required();
   sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1/2)")

@@ -470,16 +470,84 @@ void read_obj(BlockReader& in, MeshData& m, bool want_faces) {
 
 }  // namespace
 
+// LAS 1.0–1.4 (ASPRS), uncompressed, point data formats 0–10: the public header for the record
+// layout, scale and offset; every record starts with X, Y, Z as 32-bit integers.
+void read_las(BlockReader& in, MeshData& m) {
+  auto u16 = [](const unsigned char* p) { return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8; };
+  auto u32 = [](const unsigned char* p) {
+    return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+  };
+  auto f64 = [](const unsigned char* p) {
+    std::uint64_t bits = 0;
+    for (int i = 7; i >= 0; --i) bits = bits << 8 | p[i];
+    return std::bit_cast<double>(bits);
+  };
+  constexpr std::size_t kBase = 227;  // header fields every version has
+  const unsigned char* h = in.take(kBase);
+  if (!h) throw InputError("not a LAS file: shorter than a LAS header");
+  if (std::memcmp(h, "LASF", 4) != 0) throw InputError("not a LAS file: no 'LASF' signature");
+  const int major = h[24], minor = h[25];
+  if (major != 1 || minor > 4)
+    throw InputError("LAS version " + std::to_string(major) + "." + std::to_string(minor) +
+                     " is not supported (1.0 to 1.4)");
+  const std::uint32_t header_size = u16(h + 94), data_offset = u32(h + 96);
+  const int format_byte = h[104];
+  const std::uint32_t record_length = u16(h + 105);
+  std::uint64_t count = u32(h + 107);
+  double scale[3], offset[3];
+  for (int i = 0; i < 3; ++i) scale[i] = f64(h + 131 + 8 * i), offset[i] = f64(h + 155 + 8 * i);
+  if (format_byte & 0xc0)
+    throw InputError("compressed LAS (LAZ, point format byte " + std::to_string(format_byte) +
+                     ") is not supported: decompress it first (e.g. laszip)");
+  const int format = format_byte;
+  static constexpr std::uint32_t kMinRecord[11] = {20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67};
+  if (format > 10) throw InputError("LAS point data format " + std::to_string(format) + " is not supported (0 to 10)");
+  if (record_length < kMinRecord[format])
+    throw InputError("LAS point record length " + std::to_string(record_length) +
+                     " is shorter than format " + std::to_string(format) + " needs (" +
+                     std::to_string(kMinRecord[format]) + ")");
+  if (header_size < kBase || data_offset < header_size)
+    throw InputError("LAS header size " + std::to_string(header_size) + " or point data offset " +
+                     std::to_string(data_offset) + " is invalid");
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(scale[i]) || scale[i] == 0 || !std::isfinite(offset[i]))
+      throw InputError("LAS scale or offset is zero, NaN or infinite");
+  std::size_t consumed = kBase;
+  if (minor >= 4 && header_size >= 255) {  // 1.4: the 64-bit count (the legacy one may be 0)
+    const unsigned char* ext = in.take(255 - kBase);
+    if (!ext) throw InputError("LAS header truncated");
+    consumed = 255;
+    std::uint64_t wide = 0;
+    for (int i = 7; i >= 0; --i) wide = wide << 8 | ext[247 - kBase + i];
+    if (count == 0 || wide > count) count = wide;
+  }
+  if (!in.take(data_offset - consumed)) throw InputError("LAS file ends before its point data");
+  m.has_z = true;
+  m.vertices.reserve(std::size_t(std::min<std::uint64_t>(count, 1u << 26)));
+  for (std::uint64_t k = 0; k < count; ++k) {
+    const unsigned char* p = in.take(record_length);
+    if (!p)
+      throw InputError("truncated: " + std::to_string(k) + " of " + std::to_string(count) +
+                       " LAS point records");
+    const auto coord = [&](int i) {
+      return double(std::int32_t(u32(p + 4 * i))) * scale[i] + offset[i];
+    };
+    m.vertices.push_back({coord(0), coord(1), coord(2)});
+  }
+}
+
 MeshData read_mesh_file(const std::string& path, bool want_faces) {
   const std::string ext = lower_extension(path);
   const bool table = ext == ".xy" || ext == ".xyz" || ext == ".pts" || ext == ".txt";
-  if (!(table && !want_faces) && ext != ".ply" && ext != ".off" && ext != ".obj")
+  const bool points_only = table || ext == ".las";
+  if (!(points_only && !want_faces) && ext != ".ply" && ext != ".off" && ext != ".obj")
     throw InputError("unknown " + std::string(want_faces ? "mesh" : "point") + " file extension '" +
                      ext + (want_faces ? "' (expected .ply .off .obj)"
-                                       : "' (expected .xy .xyz .pts .txt .ply .off .obj)"));
+                                       : "' (expected .xy .xyz .pts .txt .las .ply .off .obj)"));
   BlockReader reader(path);
   MeshData m;
   if (table) read_table(reader, m);
+  else if (ext == ".las") read_las(reader, m);
   else if (ext == ".ply") read_ply(reader, m, want_faces);
   else if (ext == ".off") read_off(reader, m, want_faces);
   else read_obj(reader, m, want_faces);

@@ -4,7 +4,10 @@
 
 #include <bit>
 #include <cstring>
+#include <array>
 #include <fstream>
+#include <tuple>
+#include <vector>
 
 #include "ishape/core/errors.h"
 #include "test_paths.h"
@@ -156,6 +159,71 @@ TEST(ReadPoints, LargeFilesStreamAcrossBlockBoundaries) {
     ASSERT_EQ(set.points.size(), expected.points.size());
     EXPECT_TRUE(set.points == expected.points);
   }
+}
+
+}  // namespace ishape
+
+namespace ishape {
+
+namespace {
+// A LAS file: public header (227 bytes, or 375 for 1.4), `vlr_bytes` of variable-length records,
+// then the point records (X, Y, Z as scaled integers, the rest zero).
+std::string las_file(int minor, int format, std::uint16_t record_length,
+                     const std::vector<std::array<std::int32_t, 3>>& xyz, std::uint32_t legacy_count,
+                     std::uint64_t wide_count, std::size_t vlr_bytes = 0) {
+  const std::uint16_t header = minor >= 4 ? 375 : 227;
+  std::string h(header, '\0');
+  std::memcpy(h.data(), "LASF", 4);
+  h[24] = 1, h[25] = char(minor);
+  auto at = [&](std::size_t pos, auto v) { std::memcpy(h.data() + pos, &v, sizeof v); };  // little endian here
+  at(94, header);
+  at(96, std::uint32_t(header + vlr_bytes));
+  h[104] = char(format);
+  at(105, record_length);
+  at(107, legacy_count);
+  at(131, 0.01), at(139, 0.01), at(147, 0.001);
+  at(155, 1000.0), at(163, -5.0), at(171, 0.5);
+  if (minor >= 4) at(247, wide_count);
+  std::string out = h + std::string(vlr_bytes, 'v');
+  for (const auto& p : xyz) {
+    std::string r(record_length, '\0');
+    std::memcpy(r.data(), p.data(), 12);
+    out += r;
+  }
+  return out;
+}
+}  // namespace
+
+TEST(ReadPoints, LasScaleAndOffsetApplied) {
+  static_assert(std::endian::native == std::endian::little);
+  const std::vector<std::array<std::int32_t, 3>> xyz{{100, 200, 3000}, {-50, 0, 1}, {7, -8, 9}, {0, 0, 0}};
+  for (const auto& [minor, format, length] : {std::tuple{2, 1, 28}, std::tuple{3, 3, 40}, std::tuple{0, 0, 20}}) {
+    const PointSet p = read_points(write_file("a.las", las_file(minor, format, std::uint16_t(length), xyz, 4, 0, 16)));
+    ASSERT_EQ(p.points.size(), 4u) << minor;
+    EXPECT_EQ(p.dim, 3);
+    // Sorted: x = 999.5, 1000, 1000.07, 1001
+    EXPECT_DOUBLE_EQ(p.points[0].x, -50 * 0.01 + 1000);
+    EXPECT_DOUBLE_EQ(p.points[3].x, 100 * 0.01 + 1000);
+    EXPECT_DOUBLE_EQ(p.points[3].y, 200 * 0.01 - 5);
+    EXPECT_DOUBLE_EQ(p.points[3].z, 3000 * 0.001 + 0.5);
+  }
+  // 1.4, format 6, legacy count 0: the 64-bit count is used.
+  const PointSet q = read_points(write_file("b.las", las_file(4, 6, 30, xyz, 0, 4)));
+  EXPECT_EQ(q.points.size(), 4u);
+}
+
+TEST(ReadPoints, LasErrors) {
+  const std::vector<std::array<std::int32_t, 3>> xyz{{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {1, 1, 1}};
+  EXPECT_NE(error_of(write_file("t.las", las_file(2, 1, 28, xyz, 5, 0))).find("truncated: 4 of 5"), std::string::npos);
+  std::string laz = las_file(2, 1, 28, xyz, 4, 0);
+  laz[104] = char(0x80 | 1);
+  EXPECT_NE(error_of(write_file("z.las", laz)).find("LAZ"), std::string::npos);
+  std::string bad = las_file(2, 1, 28, xyz, 4, 0);
+  bad[0] = 'X';
+  EXPECT_NE(error_of(write_file("s.las", bad)).find("LASF"), std::string::npos);
+  EXPECT_NE(error_of(write_file("f.las", las_file(2, 11, 28, xyz, 4, 0))).find("format 11"), std::string::npos);
+  EXPECT_NE(error_of(write_file("r.las", las_file(2, 1, 20, xyz, 4, 0))).find("record length"), std::string::npos);
+  EXPECT_NE(error_of(write_file("h.las", std::string("LASF", 4))).find("shorter"), std::string::npos);
 }
 
 }  // namespace ishape

@@ -18,8 +18,8 @@ struct MeshData {
   std::size_t polygons_split = 0;               // faces with more than 3 corners, fanned
 };
 
-// Reads a file by extension: .xy .xyz .pts .txt (text columns), .ply (ascii / binary little or
-// big endian, streamed in large blocks), .off, .obj. With `want_faces`, faces are read too (and
+// Reads a file by extension: .xy .xyz .pts .txt (text columns), .las (LAS 1.0–1.4 points),
+// .ply (ascii / binary little or big endian, streamed in large blocks), .off, .obj. With `want_faces`, faces are read too (and
 // required to index existing vertices). Throws InputError without the file name.
 MeshData read_mesh_file(const std::string& path, bool want_faces);
 
