@@ -46,7 +46,8 @@ nlohmann::json base_report(const std::string& command, const std::string& input,
 
 nlohmann::json seconds_json(const StageTimer& timer) {
   nlohmann::json seconds = nlohmann::json::object();
-  for (const auto& [stage, s] : timer.seconds()) seconds[stage] = s;
+  for (const auto& [stage, s] : timer.seconds())  // a stage that ran twice: its total
+    seconds[stage] = seconds.value(stage, 0.0) + s;
   seconds["total"] = timer.total();
   return seconds;
 }

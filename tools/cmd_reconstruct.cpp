@@ -83,6 +83,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                                   {"holes_covered", r.thesis_cover.covered},
                                   {"holes_twisted", r.thesis_cover.twisted},
                                   {"triangles", r.thesis_cover.added.size()}};
+    rep["stage_order"] = r.inflating_first ? "inflating, then star repair" : "star repair, then inflating";
     rep["star_repair"] = {{"non_manifold_vertices", r.repair.non_manifold_before},
                           {"group_flips", r.repair.group_flips},
                           {"cells_to_outside", r.repair.cells_to_outside},

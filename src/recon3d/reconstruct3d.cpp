@@ -62,24 +62,50 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   timer.start("segmentation");
   s.outside = flood_outside(dt, wall);
   if (stop_here(Stage3d::holes) || stop_here(Stage3d::segmentation)) return finish();
-  // Star repair first, then the thesis' inflating for whatever it left (decisions-3d-surface.md).
-  timer.start("inflating");
-  r.repair = repair_stars_3d(s);
-  r.inflation = inflate_3d(s, &r.repair.given_up);
-  if (stop_here(Stage3d::inflating)) return finish();
-  timer.start("sculpturing");
-  r.sculpture = sculpt_3d(s, wall);
-  r.repair_after_sculpturing = repair_stars_3d(s);  // membranes without a legal choice
-  if (stop_here(Stage3d::sculpturing)) return finish();
-  if (o.connect) {
-    timer.start("connecting");
-    r.inside_pieces = connect_pieces_3d(s, 0);
-    r.cavities = connect_pieces_3d(s, 1);
-    r.exposed = expose_buried_vertices(s);
+  // The stages after the flood, in one of two orders: star repair first, then the thesis'
+  // inflating for whatever it left (the default), or inflating first (decisions-3d-surface.md).
+  // Returns false when the pipeline stops before the end.
+  auto later_stages = [&](Reconstruction3d& out, LabelState3d& st, bool inflate_first) {
+    timer.start("inflating");
+    if (inflate_first) {
+      out.inflation = inflate_3d(st);
+      out.repair = repair_stars_3d(st);
+    } else {
+      out.repair = repair_stars_3d(st);
+      out.inflation = inflate_3d(st, &out.repair.given_up);
+    }
+    out.inflating_first = inflate_first;
+    if (stop_here(Stage3d::inflating)) return false;
+    timer.start("sculpturing");
+    out.sculpture = sculpt_3d(st, wall);
+    out.repair_after_sculpturing = repair_stars_3d(st);  // membranes without a legal choice
+    if (stop_here(Stage3d::sculpturing)) return false;
+    if (o.connect) {
+      timer.start("connecting");
+      out.inside_pieces = connect_pieces_3d(st, 0);
+      out.cavities = connect_pieces_3d(st, 1);
+      out.exposed = expose_buried_vertices(st);
+    }
+    if (stop_here(Stage3d::connecting) || !o.fairing) return true;
+    timer.start("fairing");
+    out.fairing = fair_3d(st);
+    return true;
+  };
+  const std::vector<std::uint8_t> segmented = s.outside;
+  const Reconstruction3d before_later = r;
+  if (!later_stages(r, s, false)) return finish();
+  // Points left off the surface: try the other order, and keep the one that leaves fewer (the
+  // default on ties). On thin parts (a sparse knot's tube) the repair carves what inflating
+  // fills; on most inputs the default leaves none and this never runs.
+  timer.start("extract");
+  const std::size_t left = vertices_off_surface(s).size();
+  if (left > 0) {
+    Reconstruction3d other = before_later;
+    LabelState3d t{&dt, segmented};
+    later_stages(other, t, true);
+    timer.start("extract");
+    if (vertices_off_surface(t).size() < left) r = std::move(other), s = std::move(t);
   }
-  if (stop_here(Stage3d::connecting) || !o.fairing) return finish();
-  timer.start("fairing");
-  r.fairing = fair_3d(s);
   return finish();
 }
 

@@ -171,3 +171,28 @@ TEST(Surface3dQuality, SameSurfaceForShuffledInputAndTwoThreads) {
 }
 
 }  // namespace ishape
+
+namespace ishape {
+
+// The sparse knot's tube: the default order carves it (then joins the pieces into a chain of
+// genus 0); the surface kept is the other order's, with the knot's handle and every point on it.
+TEST(Surface3dQuality, SparseKnotKeepsItsHandle) {
+  const std::string dir = test::shared_data_dir();
+  const std::string path = dir + "/3d/knot.off";
+  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const PointSet set = canonicalize(synth::vertex_variant(truth.vertices, 0.1, 0, 1), 3);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 1), {}, timer);
+  MeshData mesh;
+  mesh.vertices = set.points;
+  mesh.triangles = r.faces;
+  const MeshTopology t = mesh_topology(mesh);
+  EXPECT_TRUE(r.inflating_first);
+  EXPECT_TRUE(r.off_surface.empty());
+  EXPECT_EQ(t.components, 1u);
+  ASSERT_TRUE(t.genus.has_value());
+  EXPECT_EQ(*t.genus, 1);
+}
+
+}  // namespace ishape

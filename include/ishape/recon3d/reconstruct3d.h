@@ -37,7 +37,8 @@ struct Reconstruction3d {
   std::vector<TriangleId> bc0;                  // sorted
   HoleCover3d cover;                            // --holes cut
   ThesisHoleCover thesis_cover;                 // --holes thesis
-  StarRepair3d repair;                          // before inflating
+  bool inflating_first = false;                 // the stage order kept (decisions-3d-surface.md)
+  StarRepair3d repair;                          // before inflating (after, if inflating_first)
   Inflation3d inflation;
   Sculpture3d sculpture;
   StarRepair3d repair_after_sculpturing;
