@@ -50,9 +50,7 @@ int main(int argc, char** argv) {
   std::vector<Point2> pts = synth::sample(curve, [&](double t) {
     return h0 * std::pow(variation, 0.5 * (1 + std::sin(2 * std::numbers::pi * t)));
   });
-  std::uint64_t state = 11;
-  for (std::size_t i = pts.size(); i > 1; --i)
-    std::swap(pts[i - 1], pts[std::size_t(synth::uniform01(state) * double(i))]);
+  synth::shuffle(pts, 11);
   std::vector<Point3> raw(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) raw[i] = {pts[i].x, pts[i].y, 0};
   std::printf("points: %zu (blob, spacing varying by %.3g, shuffled), repetitions: %d\n",

@@ -58,9 +58,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
-  std::uint64_t state = 3;
-  for (std::size_t i = raw.size(); i > 1; --i)
-    std::swap(raw[i - 1], raw[std::size_t(synth::uniform01(state) * double(i))]);
+  synth::shuffle(raw, 3);
   // No TBB in this process before the children fork (a forked TBB has no worker threads):
   // each child puts the points in canonical order itself.
   std::printf("points: %zu sampled from %s, repetitions: %d\n", raw.size(), mesh_path.c_str(), repeat);

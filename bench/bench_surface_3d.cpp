@@ -111,9 +111,7 @@ int compare(const std::string& dir) {
 int speed(std::size_t n, int repeat) {
   const MeshData mesh = read_mesh_file(ISHAPE_DEFAULT_BENCH_MESH, true);
   std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
-  std::uint64_t state = 3;
-  for (std::size_t i = raw.size(); i > 1; --i)
-    std::swap(raw[i - 1], raw[std::size_t(synth::uniform01(state) * double(i))]);
+  synth::shuffle(raw, 3);
   std::vector<K::Point_3> cgal_pts;
   for (const Point3& p : raw) cgal_pts.emplace_back(p.x, p.y, p.z);
   std::printf("points: %zu sampled from %s, repetitions: %d, 1 thread\n", raw.size(),

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "ishape/core/atomic_file.h"
 #include "ishape/io/read_points.h"
@@ -16,6 +17,10 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
                "announce each stage on stderr (default when stderr is a terminal)");
   app.add_option("--threads", opts.threads, "worker threads (default: all cores; same result)")
       ->check(CLI::Range(1, 1024));
+}
+
+int worker_threads(const CommonOptions& opts) {
+  return opts.threads > 0 ? opts.threads : std::max(1, int(std::thread::hardware_concurrency()));
 }
 
 bool show_progress(const CommonOptions& opts) {

@@ -36,6 +36,9 @@ class ThreadLimit {
   std::optional<tbb::global_control> control_;
 };
 
+// The thread count the options ask for (--threads, or all cores).
+int worker_threads(const CommonOptions& opts);
+
 // Whether stage lines go to stderr.
 bool show_progress(const CommonOptions& opts);
 

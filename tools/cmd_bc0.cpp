@@ -2,7 +2,6 @@
 #include "cli_common.h"
 #include "commands.h"
 #include <algorithm>
-#include <thread>
 
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/delaunay/flat_dt3.h"
@@ -60,8 +59,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (3D BC0: .ply .off .obj)");
   timer.start("delaunay");
   const FlatDt3 dt = with_file(o.input, [&] {
-    return delaunay_3d(points.points, o.common.threads == 0 ? int(std::thread::hardware_concurrency())
-                                                             : o.common.threads);
+    return delaunay_3d(points.points, worker_threads(o.common));
   });
   const Bc0Result3d r = bc0_3d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local, timer);
 

@@ -46,9 +46,7 @@ int run_one(const CheckOptions& o, int threads, int order) {
   PointSet points = load_points(o.input, timer);
   if (order > 0) {
     std::vector<Point3> p = points.points;
-    std::uint64_t state = std::uint64_t(order);
-    for (std::size_t i = p.size(); i > 1; --i)
-      std::swap(p[i - 1], p[std::size_t(synth::uniform01(state) * double(i))]);
+    synth::shuffle(p, std::uint64_t(order));
     points = canonicalize(std::move(p), points.dim);
   }
   const Bc0Kind kind = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;

@@ -1,5 +1,4 @@
 // ishape reconstruct IN -o OUT: the closed boundary through the points.
-#include <thread>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -30,8 +29,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                      "' (3D results: .ply .off .obj)");
   timer.start("delaunay");
   const FlatDt3 dt = with_file(o.input, [&] {
-    return delaunay_3d(points.points, o.common.threads == 0 ? int(std::thread::hardware_concurrency())
-                                                             : o.common.threads);
+    return delaunay_3d(points.points, worker_threads(o.common));
   });
   Reconstruct3dOptions options;
   options.bc0 = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;

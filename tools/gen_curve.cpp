@@ -50,9 +50,7 @@ int main(int argc, char** argv) {
     return h0 * std::pow(variation, 0.5 * (1 + std::sin(2 * std::numbers::pi * t)));
   });
   if (!ordered) {
-    std::uint64_t state = seed;
-    for (std::size_t i = pts.size(); i > 1; --i)
-      std::swap(pts[i - 1], pts[std::size_t(synth::uniform01(state) * double(i))]);
+    synth::shuffle(pts, seed);
   }
   try {
     AtomicFile f(output);

@@ -24,9 +24,11 @@ long euler_part(const LabelState3d& s, const std::vector<CellId>& cells,
       ts.push_back(t);
       for (EdgeId e : dt.tri_e[t]) es.push_back(e);
     }
-  for (auto* v : {&vs}) std::sort(v->begin(), v->end()), v->erase(std::unique(v->begin(), v->end()), v->end());
-  std::sort(es.begin(), es.end()), es.erase(std::unique(es.begin(), es.end()), es.end());
-  std::sort(ts.begin(), ts.end()), ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  auto distinct = [](auto& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  distinct(vs), distinct(es), distinct(ts);
   long chi = 0;
   for (VertexId v : vs) chi += surface_fan_status(s, v, scratch) != FanStatus::none;
   for (EdgeId e : es) {

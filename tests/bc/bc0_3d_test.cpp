@@ -56,8 +56,7 @@ std::vector<Point3> grid(int k) {
 }
 
 std::vector<Point3> shuffled(std::vector<Point3> p, std::uint64_t seed) {
-  for (std::size_t i = p.size(); i > 1; --i)
-    std::swap(p[i - 1], p[std::size_t(synth::uniform01(seed) * double(i))]);
+  synth::shuffle(p, seed);
   return p;
 }
 }  // namespace

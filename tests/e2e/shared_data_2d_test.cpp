@@ -57,9 +57,7 @@ TEST(SharedData2d, ShuffledInputGivesTheSamePolygon) {
     SCOPED_TRACE(f);
     const auto run = run_file(f);
     std::vector<Point2> shuffled = xy_of(run.points);
-    std::uint64_t state = 42;
-    for (std::size_t i = shuffled.size(); i > 1; --i)
-      std::swap(shuffled[i - 1], shuffled[std::size_t(synth::uniform01(state) * double(i))]);
+    synth::shuffle(shuffled, 42);
     const auto again = test::run_2d(shuffled);
     EXPECT_EQ(again.result.polygon, run.result.polygon);
     EXPECT_EQ(again.result.bc0, run.result.bc0);

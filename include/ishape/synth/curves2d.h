@@ -64,4 +64,11 @@ std::vector<GroundTruth> ground_truth_family(Family f, int count, std::uint64_t 
 // A deterministic uniform double in [0, 1) (splitmix64), identical on every platform.
 double uniform01(std::uint64_t& state);
 
+// Fisher–Yates shuffle driven by uniform01 from `seed`: the same seed, the same order.
+template <class T>
+void shuffle(std::vector<T>& items, std::uint64_t seed) {
+  for (std::size_t i = items.size(); i > 1; --i)
+    std::swap(items[i - 1], items[std::size_t(uniform01(seed) * double(i))]);
+}
+
 }  // namespace ishape::synth
