@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Test helpers that are independent of the code under test (the polygon checker uses CGAL
 # predicates directly, never the reconstruction's labels).
-add_library(ishape_test_support support/polygon_check.cpp support/dt3_check.cpp support/test_paths.cpp)
+add_library(ishape_test_support support/polygon_check.cpp support/dt3_check.cpp support/test_paths.cpp
+  support/classify_bc0_reference.cpp)
 target_link_libraries(ishape_test_support PUBLIC ishape_core CGAL::CGAL)
 target_include_directories(ishape_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 get_filename_component(ISHAPE_DEFAULT_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)

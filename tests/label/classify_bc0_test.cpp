@@ -3,11 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include "ishape/bc/greedy_bc0.h"
 #include "ishape/bc/local_bc0.h"
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/canonical_points.h"
 #include "dt3_util.h"
+#include "classify_bc0_reference.h"
+#include "ishape/io/read_mesh.h"
 #include "ishape/synth/curves2d.h"
+#include "ishape/synth/vertex_variants.h"
+#include "test_paths.h"
 
 namespace ishape {
 
@@ -80,6 +85,53 @@ TEST(ClassifyBc0, PointInsideATetrahedronIsInterior) {
   EXPECT_EQ(r.cls.deflated_triangles, 0u);
   for (VertexId v = 0; v < r.dt.num_vertices(); ++v)
     EXPECT_LE(r.cls.umbrellas[v], 1u) << "vertex " << v;
+}
+
+namespace {
+// Every label and count of the fast classification equals the reference's (tests/support).
+void expect_same_as_reference(const FlatDt3& dt, std::span<const TriangleId> bc, const std::string& what) {
+  const Bc0Classification a = classify_bc0(dt, bc), b = test::classify_bc0_reference(dt, bc);
+  EXPECT_EQ(a.outside, b.outside) << what;
+  EXPECT_EQ(a.triangle_deflated, b.triangle_deflated) << what;
+  EXPECT_EQ(a.edge_deflated, b.edge_deflated) << what;
+  EXPECT_EQ(a.umbrellas, b.umbrellas) << what;
+  EXPECT_EQ(a.outside_groups, b.outside_groups) << what;
+  EXPECT_EQ(a.deflated_components, b.deflated_components) << what;
+  EXPECT_EQ(a.closed_components, b.closed_components) << what;
+  EXPECT_EQ(a.deflated_vertices, b.deflated_vertices) << what;
+}
+void expect_same_for_both_kinds(std::vector<Point3> raw, const std::string& what) {
+  const FlatDt3 dt = delaunay_3d(canonicalize(std::move(raw), 3).points);
+  const auto s = spanning_triangles(dt, all_triangles(dt));
+  expect_same_as_reference(dt, local_bc0(dt, s), what + " (local)");
+  expect_same_as_reference(dt, greedy_bc0(dt, s), what + " (greedy)");
+  // A complex with many sheets, pinches and deflated edges: S alone plus its edges' smallest.
+  expect_same_as_reference(dt, s, what + " (S only)");
+}
+}  // namespace
+
+TEST(ClassifyBc0, SameLabelsAsTheReferenceOnRandomSets) {
+  std::uint64_t seed = 7;
+  for (int n : {5, 12, 40, 200, 2000}) {
+    std::vector<Point3> cube, sheet;
+    for (int i = 0; i < n; ++i) {
+      cube.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+      sheet.push_back({synth::uniform01(seed), synth::uniform01(seed), 0.01 * synth::uniform01(seed)});
+    }
+    expect_same_for_both_kinds(cube, "cube " + std::to_string(n));
+    expect_same_for_both_kinds(sheet, "sheet " + std::to_string(n));
+  }
+}
+
+TEST(ClassifyBc0, SameLabelsAsTheReferenceOnSharedMeshes) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data not found";
+  for (const char* name : {"knot", "elephant", "fandisk", "triceratops"}) {
+    const MeshData mesh = read_mesh_file(dir + "/3d/" + name + ".off", true);
+    expect_same_for_both_kinds(mesh.vertices, name);
+    expect_same_for_both_kinds(synth::vertex_variant(mesh.vertices, 0.1, 0.0, 1), std::string(name) + " 10%");
+    expect_same_for_both_kinds(synth::vertex_variant(mesh.vertices, 0.5, 0.002, 1), std::string(name) + " noisy");
+  }
 }
 
 }  // namespace ishape
