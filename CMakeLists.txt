@@ -91,6 +91,13 @@ add_library(ishape_recon3d
   src/recon3d/reconstruct3d.cpp)
 target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)
 
+# --- tiles: certified tile triangulations and the exact tiled BC0 (nanoflann for the halo estimate)
+add_library(ishape_tiles
+  src/tiles/point_buckets.cpp
+  src/tiles/tile_delaunay.cpp
+  src/tiles/tiled_bc0.cpp)
+target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb)
+
 # --- the command line ----------------------------------------------------------------------------
 add_executable(ishape
   tools/ishape_main.cpp
@@ -100,7 +107,7 @@ add_executable(ishape
   tools/cmd_sample.cpp
   tools/cmd_check.cpp
   tools/cli_common.cpp)
-target_link_libraries(ishape PRIVATE ishape_recon2d ishape_recon3d ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ishape PRIVATE ishape_recon2d ishape_recon3d ishape_tiles ishape_label ishape_mesh ishape_synth ishape_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(ishape_gen_curve tools/gen_curve.cpp)
 target_link_libraries(ishape_gen_curve PRIVATE ishape_synth ishape_io)

@@ -95,10 +95,21 @@ void sort_cells_canonically(FlatDt3& out) {
   parallel_for_range(nc, [&](std::size_t r) { rank[order[r]] = CellId(r); });
   std::vector<std::array<VertexId, 4>> cell_v(nc);
   std::vector<std::array<CellId, 4>> cell_n(nc);
+  // Within a cell, the vertices ascending up to one swap of the last two (an even permutation of
+  // CGAL's order, so the orientation is kept): a tile's triangulation stores a cell exactly as
+  // the global one does.
   parallel_for_range(nc, [&](std::size_t r) {
     const CellId c = order[r];
-    cell_v[r] = out.cell_v[c];
-    for (int i = 0; i < 4; ++i) cell_n[r][i] = rank[out.cell_n[c][i]];
+    std::array<int, 4> idx{0, 1, 2, 3};
+    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return out.cell_v[c][a] < out.cell_v[c][b]; });
+    int inversions = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) inversions += idx[a] > idx[b];
+    if (inversions % 2) std::swap(idx[2], idx[3]);
+    for (int i = 0; i < 4; ++i) {
+      cell_v[r][i] = out.cell_v[c][idx[i]];
+      cell_n[r][i] = rank[out.cell_n[c][idx[i]]];
+    }
   });
   out.cell_v.swap(cell_v);
   out.cell_n.swap(cell_n);
@@ -224,7 +235,65 @@ std::vector<Kernel::Point_3> cgal_points(std::span<const Point3> points) {
   for (const Point3& q : points) p.emplace_back(q.x, q.y, q.z);
   return p;
 }
+
+// Neighbours from the cells' vertices alone: the four facets of every cell, bucketed by their
+// smallest vertex, each bucket sorted; equal facets pair up, and each must appear exactly twice.
+void find_neighbours(FlatDt3& out) {
+  const VertexId n = out.num_vertices();
+  const CellId nc = out.num_cells();
+  using Facet = std::pair<std::array<VertexId, 3>, std::uint64_t>;  // (sorted vertices, c * 4 + i)
+  std::vector<std::uint32_t> start(std::size_t(n) + 2, 0);
+  auto facet_of = [&](CellId c, int i) {
+    std::array<VertexId, 3> f;
+    int m = 0;
+    for (int k = 0; k < 4; ++k)
+      if (k != i) f[m++] = out.cell_v[c][k];
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  for (CellId c = 0; c < nc; ++c)
+    for (int i = 0; i < 4; ++i) ++start[facet_of(c, i)[0] + 1];
+  for (VertexId v = 0; v <= n; ++v) start[v + 1] += start[v];
+  std::vector<Facet> facets(start[n + 1]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (CellId c = 0; c < nc; ++c)
+      for (int i = 0; i < 4; ++i) {
+        const auto f = facet_of(c, i);
+        facets[fill[f[0]]++] = {f, std::uint64_t(c) * 4 + std::uint64_t(i)};
+      }
+  }
+  out.cell_n.assign(nc, {kNone, kNone, kNone, kNone});
+  std::vector<std::uint8_t> bad(std::size_t(n) + 1, 0);
+  parallel_for_range(std::size_t(n) + 1, [&](std::size_t v) {
+    const auto first = facets.begin() + start[v], last = facets.begin() + start[v + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; it += 2) {
+      if (it + 1 == last || it[0].first != it[1].first || (it + 2 != last && it[2].first == it[0].first)) {
+        bad[v] = 1;
+        return;
+      }
+      const std::uint64_t a = it[0].second, b = it[1].second;
+      out.cell_n[a / 4][a % 4] = CellId(b / 4);
+      out.cell_n[b / 4][b % 4] = CellId(a / 4);
+    }
+  });
+  for (VertexId v = 0; v <= n; ++v)
+    if (bad[v])
+      throw std::logic_error("flat_dt3_from_cells: a facet at vertex " + std::to_string(v) +
+                             " is not shared by exactly two cells");
+}
 }  // namespace
+
+FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells) {
+  FlatDt3 out;
+  out.points = std::move(points);
+  out.cell_v = std::move(cells);
+  find_neighbours(out);
+  sort_cells_canonically(out);
+  build_incidences(out);
+  return out;
+}
 
 FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
   if (points.size() < 4)

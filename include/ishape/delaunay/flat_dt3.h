@@ -66,4 +66,10 @@ struct FlatDt3 {
 // points are given or all are coplanar.
 FlatDt3 delaunay_3d(std::span<const Point3> points, int threads = 1);
 
+// The same structure from its cells alone (vertex ids into `points`, the infinite vertex
+// points.size(), finite cells positively oriented), as the tiles deliver them: neighbours are
+// found by matching facets. Throws std::logic_error when a facet is not shared by exactly two
+// cells (the cells are not one triangulation).
+FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells);
+
 }  // namespace ishape

@@ -1,0 +1,118 @@
+// include/ishape/tiles/point_buckets.h
+#pragma once
+#include <array>
+#include <span>
+#include <vector>
+
+#include "ishape/core/types.h"
+
+namespace ishape {
+
+// An axis-aligned box.
+struct Box3 {
+  std::array<double, 3> lo{}, hi{};
+  bool contains(const Box3& b) const {
+    for (int k = 0; k < 3; ++k)
+      if (b.lo[k] < lo[k] || b.hi[k] > hi[k]) return false;
+    return true;
+  }
+  bool contains(const Point3& p) const {
+    return p.x >= lo[0] && p.x <= hi[0] && p.y >= lo[1] && p.y <= hi[1] && p.z >= lo[2] && p.z <= hi[2];
+  }
+  Box3 grown(double h) const {
+    Box3 b = *this;
+    for (int k = 0; k < 3; ++k) b.lo[k] -= h, b.hi[k] += h;
+    return b;
+  }
+  double diagonal() const;
+};
+Box3 bounding_box(std::span<const Point3> points);
+
+// The points in a fine grid of buckets (about `per_bucket` points each on average over the
+// bounding box), each bucket with the tight box of its points, and blocks of 4x4x4 buckets with
+// theirs: what the tiles' halo certification asks, "which points may lie in this ball, or beyond
+// this plane?", answered conservatively (a superset) without scanning every point.
+class PointBuckets {
+ public:
+  PointBuckets(std::span<const Point3> points, double per_bucket = 16);
+
+  const Box3& box() const { return box_; }
+  // Calls f(id) for every point whose distance to `center` may be at most `radius`.
+  template <class F>
+  void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
+  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin.
+  template <class F>
+  void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f) const;
+  // Calls f(id) for every point inside `b` (closed).
+  template <class F>
+  void for_each_in(const Box3& b, F&& f) const;
+
+ private:
+  static double box_distance2(const Box3& b, const std::array<double, 3>& c);
+  static double max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
+  std::array<int, 3> cell_of(const std::array<double, 3>& p) const;
+  std::size_t bucket_index(int i, int j, int k) const { return (std::size_t(i) * dims_[1] + j) * dims_[2] + k; }
+
+  std::span<const Point3> points_;
+  Box3 box_;
+  std::array<int, 3> dims_{1, 1, 1}, block_dims_{1, 1, 1};
+  std::array<double, 3> step_{};
+  std::vector<std::uint32_t> begin_;  // CSR over buckets
+  std::vector<VertexId> ids_;
+  std::vector<Box3> tight_;            // per bucket (empty buckets: lo > hi)
+  std::vector<Box3> block_tight_;      // per block of 4x4x4 buckets
+};
+
+template <class F>
+void PointBuckets::for_each_near(const std::array<double, 3>& c, double radius, F&& f) const {
+  const std::array<double, 3> lo{c[0] - radius, c[1] - radius, c[2] - radius};
+  const std::array<double, 3> hi{c[0] + radius, c[1] + radius, c[2] + radius};
+  const auto a = cell_of(lo), b = cell_of(hi);
+  const double r2 = radius * radius;
+  for (int i = a[0]; i <= b[0]; ++i)
+    for (int j = a[1]; j <= b[1]; ++j)
+      for (int k = a[2]; k <= b[2]; ++k) {
+        const std::size_t q = bucket_index(i, j, k);
+        if (begin_[q] == begin_[q + 1] || box_distance2(tight_[q], c) > r2) continue;
+        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
+          const Point3& p = points_[ids_[s]];
+          const double dx = p.x - c[0], dy = p.y - c[1], dz = p.z - c[2];
+          if (dx * dx + dy * dy + dz * dz <= r2) f(ids_[s]);
+        }
+      }
+}
+
+template <class F>
+void PointBuckets::for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin,
+                                   F&& f) const {
+  for (int bi = 0; bi < block_dims_[0]; ++bi)
+    for (int bj = 0; bj < block_dims_[1]; ++bj)
+      for (int bk = 0; bk < block_dims_[2]; ++bk) {
+        const Box3& blk = block_tight_[(std::size_t(bi) * block_dims_[1] + bj) * block_dims_[2] + bk];
+        if (blk.lo[0] > blk.hi[0] || max_plane_value(blk, a, n) < -margin) continue;
+        for (int i = bi * 4; i < std::min(dims_[0], bi * 4 + 4); ++i)
+          for (int j = bj * 4; j < std::min(dims_[1], bj * 4 + 4); ++j)
+            for (int k = bk * 4; k < std::min(dims_[2], bk * 4 + 4); ++k) {
+              const std::size_t q = bucket_index(i, j, k);
+              if (begin_[q] == begin_[q + 1] || max_plane_value(tight_[q], a, n) < -margin) continue;
+              for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
+                const Point3& p = points_[ids_[s]];
+                if (n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]) >= -margin) f(ids_[s]);
+              }
+            }
+      }
+}
+
+template <class F>
+void PointBuckets::for_each_in(const Box3& b, F&& f) const {
+  const auto lo = cell_of(b.lo), hi = cell_of(b.hi);
+  for (int i = lo[0]; i <= hi[0]; ++i)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int k = lo[2]; k <= hi[2]; ++k) {
+        const std::size_t q = bucket_index(i, j, k);
+        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s)
+          if (b.contains(points_[ids_[s]])) f(ids_[s]);
+      }
+}
+
+}  // namespace ishape

@@ -1,0 +1,41 @@
+// include/ishape/tiles/tile_delaunay.h
+#pragma once
+#include <span>
+#include <vector>
+
+#include "ishape/delaunay/flat_dt3.h"
+#include "ishape/tiles/point_buckets.h"
+
+namespace ishape {
+
+// The Delaunay triangulation of one tile's owned points and a halo around them, certified
+// (DESIGN.md §4): every cell the tile needs is a cell of the global triangulation. Needed are the
+// cells incident to an owned point and the cells around every edge of every triangle the tile
+// owns (a triangle is owned by the tile of its smallest vertex), so the tile knows the exact star
+// of each of those edges (ALGORITHMS.md §3.2).
+//
+// A finite cell is certified when no point outside the tile's point set may lie in its
+// circumsphere, an infinite cell (a hull facet) when none may lie beyond the facet's plane; both
+// tests are conservative (margins cover the floating-point error of the circumcentre and the
+// plane), so a point on the sphere or the plane is fetched too, and CGAL's symbolic perturbation
+// then decides the same way as in the global triangulation. Points that may violate are added
+// and the triangulation is rebuilt until nothing is missing.
+struct TileDelaunay {
+  std::vector<VertexId> global;     // local vertex -> global id, ascending (so local order = global order)
+  std::vector<std::uint8_t> owned;  // per local vertex
+  FlatDt3 dt;                       // local ids; dt.points are the points of `global`
+  int rounds = 0;                   // triangulations built until every needed cell was certified
+  double initial_halo = 0;          // the halo width the first round used
+};
+
+// `owned` ascending global ids inside `tile`; `buckets` index all `points`. `initial_halo` < 0:
+// estimated from the spacing of the owned points (k nearest neighbours, nanoflann).
+TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointBuckets& buckets,
+                                     const Box3& tile, std::span<const VertexId> owned,
+                                     double initial_halo = -1);
+
+// Owned-point spacing estimate: twice the 90th percentile of the distance to the 8th nearest
+// owned neighbour over a sample of at most 256 owned points; the tile's diagonal when fewer than 9.
+double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile);
+
+}  // namespace ishape

@@ -1,0 +1,52 @@
+// include/ishape/tiles/tiled_bc0.h
+#pragma once
+#include <array>
+#include <span>
+#include <vector>
+
+#include "ishape/tiles/point_buckets.h"
+
+namespace ishape {
+
+struct TilingOptions {
+  double tile_size = 0;       // side of the grid's cubes; 0 or more than the extent: one tile
+  double initial_halo = -1;   // < 0: from the owned points' spacing (estimate_halo)
+  bool keep_cells = true;     // deliver the owned cells (for the global stages)
+};
+
+// The tile grid: cubes of side `tile_size` from the box's low corner.
+struct TileGrid {
+  Box3 box;
+  double side = 0;
+  std::array<int, 3> dims{1, 1, 1};
+  std::size_t size() const { return std::size_t(dims[0]) * dims[1] * dims[2]; }
+  std::uint32_t tile_of(const Point3& p) const;
+  Box3 tile_box(std::uint32_t tile) const;
+};
+TileGrid make_tile_grid(const Box3& box, double tile_size);
+
+// The local BC0 (ALGORITHMS.md §3.2) computed tile by tile, and exactly the one-tile result:
+//  1. each non-empty tile builds its certified Delaunay triangulation (tile_delaunay.h);
+//  2. each runs Kruskal over the triangles it owns: its candidates;
+//  3. one global Kruskal over all candidates gives S (a triangle rejected in its tile has its
+//     vertices joined by smaller triangles there, so also globally);
+//  4. closure rounds: each tile closes the triangles it owns (for each edge, its two
+//     smallest-key triangles, from the exact star it holds) and sends the ones owned by other
+//     tiles to them; rounds repeat until no tile sends anything. Every BC0 triangle is closed
+//     once, by its owner, so the closure work equals a one-tile run's.
+// Tiles run in parallel on TBB's threads (limit them with tbb::global_control).
+struct TiledBc0 {
+  std::vector<std::array<VertexId, 3>> triangles;   // BC0, vertex ids ascending, sorted
+  std::vector<std::array<VertexId, 4>> cells;       // every Delaunay cell once (keep_cells), by owner
+  TileGrid grid;
+  std::size_t tiles = 0;                            // non-empty tiles
+  std::size_t candidates = 0, spanning = 0;         // local Kruskal candidates, |S|
+  int closure_rounds = 0;
+  std::size_t messages = 0;                         // triangles sent between tiles
+  std::vector<int> halo_rounds;                     // per non-empty tile
+  std::size_t local_points = 0;                     // Σ over tiles of owned + halo points
+};
+
+TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);
+
+}  // namespace ishape

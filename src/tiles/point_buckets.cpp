@@ -1,0 +1,94 @@
+#include "ishape/tiles/point_buckets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ishape {
+
+double Box3::diagonal() const {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  return std::sqrt(s);
+}
+
+Box3 bounding_box(std::span<const Point3> points) {
+  Box3 b;
+  const double inf = std::numeric_limits<double>::infinity();
+  b.lo = {inf, inf, inf};
+  b.hi = {-inf, -inf, -inf};
+  for (const Point3& p : points) {
+    const double c[3] = {p.x, p.y, p.z};
+    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c[k]), b.hi[k] = std::max(b.hi[k], c[k]);
+  }
+  return b;
+}
+
+PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : points_(points) {
+  box_ = bounding_box(points);
+  double extent[3], volume = 1;
+  const double floor = std::max(box_.diagonal(), 1e-300) * 1e-6;  // flat boxes still get a grid
+  for (int k = 0; k < 3; ++k) extent[k] = std::max(box_.hi[k] - box_.lo[k], floor), volume *= extent[k];
+  const double buckets = std::max(1.0, double(points.size()) / per_bucket);
+  const double side = std::cbrt(volume / buckets);
+  for (int k = 0; k < 3; ++k) {
+    dims_[k] = int(std::clamp(std::ceil(extent[k] / side), 1.0, 2048.0));
+    step_[k] = extent[k] / dims_[k];
+    block_dims_[k] = (dims_[k] + 3) / 4;
+  }
+  const std::size_t nb = std::size_t(dims_[0]) * dims_[1] * dims_[2];
+  std::vector<std::uint32_t> of(points.size());
+  begin_.assign(nb + 1, 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto c = cell_of({points[i].x, points[i].y, points[i].z});
+    of[i] = std::uint32_t(bucket_index(c[0], c[1], c[2]));
+    ++begin_[of[i] + 1];
+  }
+  for (std::size_t q = 0; q < nb; ++q) begin_[q + 1] += begin_[q];
+  ids_.resize(points.size());
+  std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
+  for (std::size_t i = 0; i < points.size(); ++i) ids_[fill[of[i]]++] = VertexId(i);  // ascending per bucket
+  const double inf = std::numeric_limits<double>::infinity();
+  const Box3 empty{{inf, inf, inf}, {-inf, -inf, -inf}};
+  tight_.assign(nb, empty);
+  block_tight_.assign(std::size_t(block_dims_[0]) * block_dims_[1] * block_dims_[2], empty);
+  for (int i = 0; i < dims_[0]; ++i)
+    for (int j = 0; j < dims_[1]; ++j)
+      for (int k = 0; k < dims_[2]; ++k) {
+        const std::size_t q = bucket_index(i, j, k);
+        Box3& t = tight_[q];
+        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
+          const Point3& p = points[ids_[s]];
+          const double c[3] = {p.x, p.y, p.z};
+          for (int a = 0; a < 3; ++a) t.lo[a] = std::min(t.lo[a], c[a]), t.hi[a] = std::max(t.hi[a], c[a]);
+        }
+        Box3& b = block_tight_[(std::size_t(i / 4) * block_dims_[1] + j / 4) * block_dims_[2] + k / 4];
+        for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], t.lo[a]), b.hi[a] = std::max(b.hi[a], t.hi[a]);
+      }
+}
+
+std::array<int, 3> PointBuckets::cell_of(const std::array<double, 3>& p) const {
+  std::array<int, 3> c;
+  for (int k = 0; k < 3; ++k) {
+    const double x = (p[k] - box_.lo[k]) / step_[k];
+    c[k] = x <= 0 ? 0 : x >= dims_[k] - 1 ? dims_[k] - 1 : int(x);
+  }
+  return c;
+}
+
+double PointBuckets::box_distance2(const Box3& b, const std::array<double, 3>& c) {
+  double d = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = c[k] < b.lo[k] ? b.lo[k] - c[k] : c[k] > b.hi[k] ? c[k] - b.hi[k] : 0;
+    d += e * e;
+  }
+  return d;
+}
+
+double PointBuckets::max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
+  double v = 0;
+  for (int k = 0; k < 3; ++k) v += n[k] * ((n[k] >= 0 ? b.hi[k] : b.lo[k]) - a[k]);
+  return v;
+}
+
+}  // namespace ishape

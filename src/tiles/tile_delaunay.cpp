@@ -1,0 +1,178 @@
+// Certified local Delaunay of one tile: build, test the needed cells, fetch what may violate, repeat.
+#include "ishape/tiles/tile_delaunay.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "ishape/core/errors.h"
+
+namespace ishape {
+
+namespace {
+struct OwnedCloud {  // nanoflann's dataset interface over the owned points
+  std::span<const Point3> points;
+  std::span<const VertexId> ids;
+  std::size_t kdtree_get_point_count() const { return ids.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t k) const {
+    const Point3& p = points[ids[i]];
+    return k == 0 ? p.x : k == 1 ? p.y : p.z;
+  }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+
+using Vec = std::array<double, 3>;
+Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double norm(const Vec& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// Circumsphere of a tetrahedron in long double, with a margin that grows with the cell's
+// conditioning (longest edge cubed over six times its volume): a conservative radius.
+struct Ball {
+  Vec center;
+  double radius;
+};
+Ball circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, double scale) {
+  using L = long double;
+  const L ax = L(p1.x) - p0.x, ay = L(p1.y) - p0.y, az = L(p1.z) - p0.z;
+  const L bx = L(p2.x) - p0.x, by = L(p2.y) - p0.y, bz = L(p2.z) - p0.z;
+  const L cx = L(p3.x) - p0.x, cy = L(p3.y) - p0.y, cz = L(p3.z) - p0.z;
+  const L a2 = ax * ax + ay * ay + az * az, b2 = bx * bx + by * by + bz * bz, c2 = cx * cx + cy * cy + cz * cz;
+  const L det = ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+  const L ux = a2 * (by * cz - bz * cy) + b2 * (cy * az - cz * ay) + c2 * (ay * bz - az * by);
+  const L uy = a2 * (bz * cx - bx * cz) + b2 * (cz * ax - cx * az) + c2 * (az * bx - ax * bz);
+  const L uz = a2 * (bx * cy - by * cx) + b2 * (cx * ay - cy * ax) + c2 * (ax * by - ay * bx);
+  const L d = 2 * det;
+  const L ox = ux / d, oy = uy / d, oz = uz / d;
+  const double r = double(std::sqrt(ox * ox + oy * oy + oz * oz));
+  const double longest = double(std::sqrt(std::max({a2, b2, c2})));
+  const double conditioning = longest * longest * longest / std::max(double(std::fabs(det)), 1e-300);
+  if (!std::isfinite(r) || !std::isfinite(conditioning) || conditioning > 1e15)
+    return {{p0.x, p0.y, p0.z}, std::numeric_limits<double>::infinity()};
+  const double margin = r * (1e-9 + 1e-16 * conditioning) + 1e-12 * scale;
+  return {{double(p0.x + ox), double(p0.y + oy), double(p0.z + oz)}, r + 2 * margin};
+}
+
+// The part of a ball inside the global box lies in the halo box.
+bool inside_halo(const Ball& b, const Box3& global, const Box3& halo) {
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::max(b.center[k] - b.radius, global.lo[k]);
+    const double hi = std::min(b.center[k] + b.radius, global.hi[k]);
+    if (lo < halo.lo[k] || hi > halo.hi[k]) return false;
+  }
+  return true;
+}
+}  // namespace
+
+double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile) {
+  constexpr std::size_t k = 9;  // the point itself and 8 neighbours
+  if (owned.size() < k) return tile.diagonal();
+  OwnedCloud cloud{points, owned};
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, OwnedCloud>, OwnedCloud, 3,
+                                                   std::size_t>;
+  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const std::size_t samples = std::min<std::size_t>(256, owned.size());
+  std::vector<double> spacing;
+  for (std::size_t s = 0; s < samples; ++s) {
+    const Point3& p = points[owned[s * owned.size() / samples]];
+    const double q[3] = {p.x, p.y, p.z};
+    std::size_t idx[k];
+    double d2[k];
+    const std::size_t found = tree.knnSearch(q, k, idx, d2);
+    spacing.push_back(std::sqrt(d2[found - 1]));
+  }
+  std::sort(spacing.begin(), spacing.end());
+  return 2 * spacing[spacing.size() * 9 / 10];
+}
+
+TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointBuckets& buckets, const Box3& tile,
+                                     std::span<const VertexId> owned, double initial_halo) {
+  TileDelaunay out;
+  const Box3& global = buckets.box();
+  const double scale = global.diagonal();
+  double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, owned, tile);
+  out.initial_halo = h;
+  // 0 = not local, 1 = halo, 2 = owned; global ids.
+  std::vector<std::uint8_t> mark(points.size(), 0);
+  std::vector<VertexId> local(owned.begin(), owned.end());
+  for (VertexId v : owned) mark[v] = 2;
+  Box3 halo = tile.grown(h);
+  auto add_halo_box = [&] {
+    buckets.for_each_in(halo, [&](VertexId v) {
+      if (!mark[v]) mark[v] = 1, local.push_back(v);
+    });
+  };
+  add_halo_box();
+  std::vector<VertexId> missing;
+  for (;;) {
+    ++out.rounds;
+    if (out.rounds > 100) throw std::logic_error("certified_tile_delaunay: no certificate after 100 rounds");
+    std::sort(local.begin(), local.end());
+    std::vector<Point3> p(local.size());
+    for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]];
+    try {
+      out.dt = delaunay_3d(p);
+    } catch (const InputError&) {
+      if (local.size() == points.size()) throw;  // the whole set is degenerate
+      h = std::max(2 * h, scale * 1e-3);  // too few or coplanar points here: a wider halo
+      halo = tile.grown(h);
+      add_halo_box();
+      continue;
+    }
+    const FlatDt3& dt = out.dt;
+    const VertexId inf = dt.infinite_vertex();
+    const bool halo_covers_all = halo.contains(global);
+    std::vector<std::uint8_t> checked(dt.num_cells(), 0);
+    missing.clear();
+    auto note_missing = [&](VertexId v) {
+      if (!mark[v]) mark[v] = 1, missing.push_back(v);
+    };
+    static constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    auto certify = [&](CellId c) {
+      if (checked[c]) return;
+      checked[c] = 1;
+      if (halo_covers_all) return;
+      const auto& v = dt.cell_v[c];
+      if (!dt.is_infinite(c)) {
+        const Ball b = circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], scale);
+        if (inside_halo(b, global, halo)) return;
+        if (std::isinf(b.radius)) {
+          for (VertexId q = 0; q < points.size(); ++q) note_missing(q);
+          return;
+        }
+        buckets.for_each_near(b.center, b.radius, note_missing);
+        return;
+      }
+      // A hull facet: seen from the finite cell behind it, oriented away from that cell.
+      int i = 0;
+      while (v[i] != inf) ++i;
+      const CellId f = dt.cell_n[c][i];
+      int j = 0;
+      while (dt.cell_n[f][j] != c) ++j;
+      const auto& fv = dt.cell_v[f];
+      const Point3& a = dt.points[fv[kOutward[j][0]]];
+      const Vec ab = sub(dt.points[fv[kOutward[j][1]]], a), ac = sub(dt.points[fv[kOutward[j][2]]], a);
+      const Vec n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+      const double margin = 1e-12 * norm(ab) * norm(ac) * scale + 1e-300;
+      buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, note_missing);
+    };
+    out.owned.assign(local.size(), 0);
+    for (VertexId q = 0; q < local.size(); ++q) out.owned[q] = mark[local[q]] == 2;
+    for (VertexId q = 0; q < local.size(); ++q)
+      if (out.owned[q])
+        for (CellId c : dt.cells_around(q)) certify(c);
+    for (TriangleId t = 0; t < dt.num_triangles(); ++t)
+      if (out.owned[dt.tri_v[t][0]])
+        for (TriangleId u : dt.triangles_around(dt.tri_e[t][2]))
+          for (CellId c : dt.tri_c[u]) certify(c);
+    if (missing.empty()) break;
+    local.insert(local.end(), missing.begin(), missing.end());
+  }
+  out.global = std::move(local);
+  return out;
+}
+
+}  // namespace ishape

@@ -1,0 +1,204 @@
+// Tiled local BC0: certified tiles, local Kruskal candidates, global Kruskal, closure rounds.
+#include "ishape/tiles/tiled_bc0.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ishape/bc/spanning_triangles.h"
+#include "ishape/core/union_find.h"
+#include "ishape/tiles/tile_delaunay.h"
+
+namespace ishape {
+
+std::uint32_t TileGrid::tile_of(const Point3& p) const {
+  const double c[3] = {p.x, p.y, p.z};
+  std::size_t t = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double x = (c[k] - box.lo[k]) / side;
+    const int i = x <= 0 ? 0 : x >= dims[k] - 1 ? dims[k] - 1 : int(x);
+    t = t * std::size_t(dims[k]) + std::size_t(i);
+  }
+  return std::uint32_t(t);
+}
+
+Box3 TileGrid::tile_box(std::uint32_t tile) const {
+  const int idx[3] = {int(tile / (std::size_t(dims[1]) * dims[2])), int(tile / dims[2] % dims[1]), int(tile % dims[2])};
+  Box3 b;
+  for (int k = 0; k < 3; ++k) {
+    // The first and last tiles reach the box's faces exactly, and the floors of the tile_of
+    // division decide the inner faces; a point on or near an inner face may fall either side, so
+    // each box is closed and widened by a hair: ownership comes from tile_of, the box only
+    // places the halo.
+    b.lo[k] = idx[k] == 0 ? box.lo[k] : box.lo[k] + idx[k] * side;
+    b.hi[k] = idx[k] == dims[k] - 1 ? box.hi[k] : box.lo[k] + (idx[k] + 1) * side;
+  }
+  return b.grown(1e-9 * side);
+}
+
+TileGrid make_tile_grid(const Box3& box, double tile_size) {
+  TileGrid g;
+  g.box = box;
+  double extent = 0;
+  for (int k = 0; k < 3; ++k) extent = std::max(extent, box.hi[k] - box.lo[k]);
+  g.side = tile_size > 0 && tile_size < extent ? tile_size : std::max(extent, 1e-300);
+  for (int k = 0; k < 3; ++k)
+    g.dims[k] = std::max(1, int(std::ceil((box.hi[k] - box.lo[k]) / g.side)));
+  if (g.size() > (1u << 24)) throw std::invalid_argument("tile size too small: more than 2^24 tiles");
+  return g;
+}
+
+namespace {
+using Triple = std::array<VertexId, 3>;
+
+struct Tile {
+  std::vector<VertexId> owned;  // global ids, ascending
+  TileDelaunay td;
+  std::vector<std::uint8_t> in_bc0, edge_done;  // per local triangle, per local edge
+  std::vector<TriangleId> work;
+  std::vector<Triple> inbox, outbox;
+};
+
+Triple global_triple(const Tile& t, TriangleId u) {
+  const auto& v = t.td.dt.tri_v[u];
+  return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
+}
+
+// The local id of a triangle the tile owns (its star is exact there, so it is present).
+TriangleId find_triangle(const Tile& t, const Triple& g) {
+  const auto& ids = t.td.global;
+  std::array<VertexId, 3> l;
+  for (int k = 0; k < 3; ++k) {
+    const auto it = std::lower_bound(ids.begin(), ids.end(), g[k]);
+    if (it == ids.end() || *it != g[k]) throw std::logic_error("tiled BC0: a triangle's vertex is missing in its tile");
+    l[k] = VertexId(it - ids.begin());
+  }
+  const FlatDt3& dt = t.td.dt;
+  const std::array<VertexId, 2> ab{l[0], l[1]};
+  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
+  if (e != dt.edge_v.end() && *e == ab)
+    for (TriangleId u : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
+      if (dt.tri_v[u] == l) return u;
+  throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
+}
+}  // namespace
+
+TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
+  TiledBc0 r;
+  const PointBuckets buckets(points);
+  r.grid = make_tile_grid(buckets.box(), options.tile_size);
+  std::vector<std::uint32_t> tile_of(points.size());
+  std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
+  std::vector<Tile> tiles;
+  std::vector<std::uint32_t> grid_id;
+  for (VertexId v = 0; v < points.size(); ++v) {
+    const std::uint32_t g = r.grid.tile_of(points[v]);
+    if (slot[g] == kNone) slot[g] = std::uint32_t(tiles.size()), tiles.emplace_back(), grid_id.push_back(g);
+    tile_of[v] = slot[g];
+    tiles[slot[g]].owned.push_back(v);  // ascending
+  }
+  r.tiles = tiles.size();
+
+  // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
+  std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      Tile& t = tiles[i];
+      t.td = certified_tile_delaunay(points, buckets, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
+      const FlatDt3& dt = t.td.dt;
+      std::vector<TriangleId> mine;
+      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+        if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
+      for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
+      t.in_bc0.assign(dt.num_triangles(), 0);
+      t.edge_done.assign(dt.num_edges(), 0);
+    }
+  });
+  for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
+
+  // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
+  // vertex triple).
+  std::vector<std::pair<double, Triple>> all;
+  for (auto& c : candidates) all.insert(all.end(), c.begin(), c.end()), c = {};
+  r.candidates = all.size();
+  std::sort(all.begin(), all.end());
+  {
+    UnionFind uf(points.size());
+    for (const auto& [len2, g] : all) {
+      const bool joins = uf.find(g[0]) != uf.find(g[1]) || uf.find(g[0]) != uf.find(g[2]);
+      if (!joins) continue;
+      uf.unite(g[0], g[1]), uf.unite(g[0], g[2]);
+      tiles[tile_of[g[0]]].inbox.push_back(g);
+      ++r.spanning;
+    }
+  }
+
+  // 4: closure rounds.
+  for (;;) {
+    bool any = false;
+    for (const Tile& t : tiles) any |= !t.inbox.empty();
+    if (!any) break;
+    ++r.closure_rounds;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        Tile& t = tiles[i];
+        const FlatDt3& dt = t.td.dt;
+        for (const Triple& g : t.inbox) {
+          const TriangleId u = find_triangle(t, g);
+          if (!t.in_bc0[u]) t.in_bc0[u] = 1, t.work.push_back(u);
+        }
+        t.inbox.clear();
+        while (!t.work.empty()) {
+          const TriangleId u = t.work.back();
+          t.work.pop_back();
+          for (EdgeId e : dt.tri_e[u]) {
+            if (t.edge_done[e]) continue;
+            t.edge_done[e] = 1;
+            TriangleId b0 = kNone, b1 = kNone;
+            for (TriangleId w : dt.triangles_around(e)) {
+              if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
+              else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
+            }
+            for (TriangleId w : {b0, b1}) {
+              if (w == kNone || t.in_bc0[w]) continue;
+              t.in_bc0[w] = 1;
+              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w);
+              else t.outbox.push_back(global_triple(t, w));
+            }
+          }
+        }
+      }
+    });
+    for (Tile& t : tiles) {  // deliver in tile order
+      r.messages += t.outbox.size();
+      for (const Triple& g : t.outbox) tiles[tile_of[g[0]]].inbox.push_back(g);
+      t.outbox.clear();
+    }
+  }
+
+  // The result, and every cell once (from the tile owning its smallest vertex).
+  for (Tile& t : tiles) {
+    const FlatDt3& dt = t.td.dt;
+    for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+      if (t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
+    if (options.keep_cells) {
+      const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
+      for (CellId c = 0; c < dt.num_cells(); ++c) {
+        const auto& v = dt.cell_v[c];
+        const VertexId smallest = std::min({v[0], v[1], v[2], v[3]});
+        if (!t.td.owned[smallest]) continue;
+        std::array<VertexId, 4> g;
+        for (int k = 0; k < 4; ++k) g[k] = v[k] == inf ? global_inf : t.td.global[v[k]];
+        r.cells.push_back(g);
+      }
+    }
+    t = Tile{};
+  }
+  std::sort(r.triangles.begin(), r.triangles.end());
+  return r;
+}
+
+}  // namespace ishape

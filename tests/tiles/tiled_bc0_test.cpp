@@ -1,0 +1,147 @@
+// Tiled BC0 and the tiles' stitched triangulation equal the one-tile results exactly.
+#include "ishape/tiles/tiled_bc0.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "ishape/bc/local_bc0.h"
+#include "ishape/bc/spanning_triangles.h"
+#include "ishape/core/canonical_points.h"
+#include "ishape/io/read_mesh.h"
+#include "ishape/synth/curves2d.h"
+#include "ishape/synth/vertex_variants.h"
+#include "ishape/tiles/tile_delaunay.h"
+#include "test_paths.h"
+
+namespace ishape {
+
+namespace {
+struct Reference {
+  FlatDt3 dt;
+  std::vector<std::array<VertexId, 3>> bc0;
+};
+Reference one_global_run(std::span<const Point3> points) {
+  Reference r;
+  r.dt = delaunay_3d(points);
+  for (TriangleId t : local_bc0(r.dt, spanning_triangles(r.dt, all_triangles(r.dt)))) r.bc0.push_back(r.dt.tri_v[t]);
+  std::sort(r.bc0.begin(), r.bc0.end());
+  return r;
+}
+
+// Tile sides giving about `per_tile` points per tile over the box's volume.
+double side_for(std::span<const Point3> points, double per_tile) {
+  const Box3 b = bounding_box(points);
+  double v = 1;
+  for (int k = 0; k < 3; ++k) v *= std::max(b.hi[k] - b.lo[k], 1e-9);
+  return std::cbrt(v * per_tile / double(points.size()));
+}
+
+void expect_tiles_exact(std::span<const Point3> points, const std::string& what,
+                        std::initializer_list<double> per_tile = {1e18, 4000, 500}) {
+  const Reference ref = one_global_run(points);
+  for (double pt : per_tile) {
+    TilingOptions o;
+    o.tile_size = pt >= 1e18 ? 0 : side_for(points, pt);
+    const TiledBc0 tiled = tiled_local_bc0(points, o);
+    EXPECT_EQ(tiled.triangles, ref.bc0) << what << ", " << tiled.tiles << " tiles";
+    const FlatDt3 stitched = flat_dt3_from_cells({points.begin(), points.end()}, tiled.cells);
+    EXPECT_EQ(stitched.cell_v, ref.dt.cell_v) << what << ", " << tiled.tiles << " tiles";
+    EXPECT_EQ(stitched.cell_n, ref.dt.cell_n) << what;
+    EXPECT_EQ(stitched.tri_v, ref.dt.tri_v) << what;
+  }
+}
+
+std::vector<Point3> canonical(std::vector<Point3> raw) { return canonicalize(std::move(raw), 3).points; }
+}  // namespace
+
+TEST(TiledBc0, RandomCubeAndSheetEqualOneTile) {
+  std::uint64_t seed = 11;
+  std::vector<Point3> cube, sheet;
+  for (int i = 0; i < 3000; ++i) {
+    cube.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+    sheet.push_back({synth::uniform01(seed), synth::uniform01(seed), 0.02 * synth::uniform01(seed)});
+  }
+  expect_tiles_exact(canonical(cube), "cube");
+  expect_tiles_exact(canonical(sheet), "sheet");
+}
+
+TEST(TiledBc0, RegularGridWithCosphericalPointsEqualsOneTile) {
+  std::vector<Point3> grid;
+  for (int x = 0; x < 12; ++x)
+    for (int y = 0; y < 12; ++y)
+      for (int z = 0; z < 12; ++z) grid.push_back({double(x), double(y), double(z)});
+  expect_tiles_exact(canonical(grid), "grid", {1e18, 400, 60});
+}
+
+TEST(TiledBc0, TwoThreadsAndShuffledInputGiveTheSameTriangles) {
+  std::uint64_t seed = 5;
+  std::vector<Point3> raw;
+  for (int i = 0; i < 4000; ++i) {
+    const double a = 6.283185307 * synth::uniform01(seed), b = 6.283185307 * synth::uniform01(seed);
+    raw.push_back({(2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a)});
+  }
+  TilingOptions o;
+  o.tile_size = 0.8;
+  const TiledBc0 one = [&] {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    return tiled_local_bc0(canonical(raw), o);
+  }();
+  synth::shuffle(raw, 9);
+  const TiledBc0 two = [&] {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    return tiled_local_bc0(canonical(raw), o);
+  }();
+  EXPECT_GT(one.tiles, 8u);
+  EXPECT_EQ(one.triangles, two.triangles);
+  EXPECT_EQ(one.cells, two.cells);
+  EXPECT_EQ(one.triangles, one_global_run(canonical(raw)).bc0);
+}
+
+TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
+  // A tile around the origin with no halo: the cells near its border have circumspheres that
+  // reach points of the neighbouring region, so the first round cannot certify them; the
+  // tile fetches those points and its owned stars become the global ones.
+  std::uint64_t seed = 3;
+  std::vector<Point3> raw;
+  for (int i = 0; i < 2000; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  const std::vector<Point3> points = canonical(raw);
+  const PointBuckets buckets(points);
+  Box3 tile{{0.4, 0.4, 0.4}, {0.6, 0.6, 0.6}};
+  std::vector<VertexId> owned;
+  for (VertexId v = 0; v < points.size(); ++v)
+    if (tile.contains(points[v])) owned.push_back(v);
+  const TileDelaunay td = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
+  EXPECT_GE(td.rounds, 2);
+  EXPECT_GT(td.global.size(), owned.size());
+  // Every cell around an owned point is a global cell.
+  const FlatDt3 global = delaunay_3d(points);
+  std::vector<std::array<VertexId, 4>> want, got;
+  for (VertexId v : owned)
+    for (CellId c : global.cells_around(v)) want.push_back(global.cell_v[c]);
+  for (VertexId q = 0; q < td.global.size(); ++q)
+    if (td.owned[q])
+      for (CellId c : td.dt.cells_around(q)) {
+        std::array<VertexId, 4> g;
+        for (int k = 0; k < 4; ++k)
+          g[k] = td.dt.cell_v[c][k] == td.dt.infinite_vertex() ? VertexId(points.size()) : td.global[td.dt.cell_v[c][k]];
+        got.push_back(g);
+      }
+  std::sort(want.begin(), want.end()), want.erase(std::unique(want.begin(), want.end()), want.end());
+  std::sort(got.begin(), got.end()), got.erase(std::unique(got.begin(), got.end()), got.end());
+  EXPECT_EQ(got, want);
+}
+
+TEST(TiledBc0, SharedMeshesAndTheirSubsetsEqualOneTile) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data not found";
+  for (const char* name : {"knot", "elephant", "fandisk", "triceratops"}) {
+    const MeshData mesh = read_mesh_file(dir + "/3d/" + name + ".off", true);
+    expect_tiles_exact(canonical(mesh.vertices), name);
+    expect_tiles_exact(canonical(synth::vertex_variant(mesh.vertices, 0.02, 0.0, 1)), std::string(name) + " 2%",
+                       {1e18, 200, 40});
+  }
+}
+
+}  // namespace ishape
