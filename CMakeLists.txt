@@ -95,14 +95,16 @@ target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)
 add_library(ishape_tiles
   src/tiles/point_buckets.cpp
   src/tiles/tile_delaunay.cpp
-  src/tiles/tiled_bc0.cpp)
-target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb)
+  src/tiles/tiled_bc0.cpp
+  src/tiles/exact_sphere.cpp)
+target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb PRIVATE CGAL::CGAL)
 
 # --- the command line ----------------------------------------------------------------------------
 add_executable(ishape
   tools/ishape_main.cpp
   tools/cmd_reconstruct.cpp
   tools/cmd_bc0.cpp
+  tools/delaunay_run.cpp
   tools/cmd_inspect.cpp
   tools/cmd_sample.cpp
   tools/cmd_check.cpp

@@ -17,6 +17,10 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
                "announce each stage on stderr (default when stderr is a terminal)");
   app.add_option("--threads", opts.threads, "worker threads (default: all cores; same result)")
       ->check(CLI::Range(1, 1024));
+  app.add_option("--tile-size", opts.tile_size,
+                 "3D: split the points into cubes of this side (input units), triangulate each "
+                 "with a certified halo and stitch BC0 exactly (same result); 0 (default): one tile")
+      ->check(CLI::NonNegativeNumber);
 }
 
 int worker_threads(const CommonOptions& opts) {

@@ -10,6 +10,7 @@
 #include "ishape/core/canonical_points.h"
 #include "ishape/core/errors.h"
 #include "ishape/core/file_extension.h"
+#include "ishape/core/process_info.h"
 #include "ishape/core/stage_timer.h"
 
 namespace ishape::cli {
@@ -22,6 +23,7 @@ struct CommonOptions {
   bool quiet = false;
   bool progress = false;  // stage lines on stderr; on by default when stderr is a terminal
   int threads = 0;        // 0: all cores
+  double tile_size = 0;   // 3D: side of the tiles' cubes, in input units; 0: one tile (in core)
 };
 
 // Limits TBB to `threads` workers while alive (results never depend on it: contract 2).

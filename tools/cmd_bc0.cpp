@@ -1,6 +1,7 @@
 // ishape bc0 IN -o OUT: the Minimum Boundary Complex only (fast visualization).
 #include "cli_common.h"
 #include "commands.h"
+#include "delaunay_run.h"
 #include <algorithm>
 
 #include "ishape/delaunay/flat_dt2.h"
@@ -57,11 +58,20 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   const std::string ext = lower_extension(o.output);
   if (ext != ".ply" && ext != ".off" && ext != ".obj")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (3D BC0: .ply .off .obj)");
-  timer.start("delaunay");
-  const FlatDt3 dt = with_file(o.input, [&] {
-    return delaunay_3d(points.points, worker_threads(o.common));
-  });
-  const Bc0Result3d r = bc0_3d(dt, o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local, timer);
+  const Bc0Kind kind = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
+  DelaunayRun run = delaunay_run(points, o.common, kind, o.input, timer);
+  const FlatDt3& dt = run.dt;
+  Bc0Result3d r;
+  std::size_t spanning = 0;
+  if (run.bc0) {  // from the tiles
+    r.triangles = std::move(*run.bc0);
+    spanning = run.spanning;
+    timer.start("classification");
+    r.classes = classify_bc0(dt, r.triangles);
+  } else {
+    r = bc0_3d(dt, kind, timer);
+    spanning = r.spanning.size();
+  }
 
   timer.start("write");
   // Faces in vertex-triple order, each with its deflated flag.
@@ -87,7 +97,8 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
     rep["delaunay_cells"] = dt.num_cells();
     rep["delaunay_triangles"] = dt.num_triangles();
     rep["delaunay_edges"] = dt.num_edges();
-    rep["spanning_triangles"] = r.spanning.size();
+    rep["spanning_triangles"] = spanning;
+    if (!run.tiling.is_null()) rep["tiling"] = run.tiling;
     rep["bc0_triangles"] = r.triangles.size();
     rep["outside_cells"] = r.classes.outside_cells;
     rep["deflated_triangles"] = r.classes.deflated_triangles;
@@ -111,6 +122,8 @@ int run_bc0(const Bc0Options& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
   const PointSet points = load_points(o.input, timer);
+  if (points.dim == 2 && o.common.tile_size > 0)
+    throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
   return points.dim == 2 ? run_bc0_2d(o, points, timer) : run_bc0_3d(o, points, timer);
 }
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "delaunay_run.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/io/read_mesh.h"
@@ -27,12 +28,11 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
   if (ext != ".ply" && ext != ".off" && ext != ".obj")
     throw UsageError(o.output + ": unknown output extension '" + ext +
                      "' (3D results: .ply .off .obj)");
-  timer.start("delaunay");
-  const FlatDt3 dt = with_file(o.input, [&] {
-    return delaunay_3d(points.points, worker_threads(o.common));
-  });
   Reconstruct3dOptions options;
   options.bc0 = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
+  const DelaunayRun run = delaunay_run(points, o.common, options.bc0, o.input, timer);
+  const FlatDt3& dt = run.dt;
+  if (run.bc0) options.given_bc0 = &*run.bc0;
   options.holes = o.holes == "none"     ? HoleCover::none
                   : o.holes == "thesis" ? HoleCover::thesis
                                         : HoleCover::min_cut;
@@ -58,6 +58,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["hole_cover"] = o.holes;
     rep["stop_after"] = o.stop_after;
     rep["delaunay_cells"] = dt.num_cells();
+    if (!run.tiling.is_null()) rep["tiling"] = run.tiling;
     rep["delaunay_triangles"] = dt.num_triangles();
     rep["bc0_triangles"] = r.bc0.size();
     nlohmann::json rounds = nlohmann::json::array();
@@ -139,6 +140,8 @@ int run_reconstruct(const ReconstructOptions& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
   const PointSet points = load_points(o.input, timer);
+  if (points.dim == 2 && o.common.tile_size > 0)
+    throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
   if (points.dim == 3) return run_reconstruct_3d(o, points, timer);
   const std::string ext = lower_extension(o.output);
   if (ext != ".obj" && ext != ".xy" && ext != ".svg")

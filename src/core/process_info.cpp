@@ -6,13 +6,19 @@
 
 namespace ishape {
 
-long peak_rss_bytes() {
+namespace {
+long status_kb(const char* key) {
   std::ifstream in("/proc/self/status");
   std::string line;
+  const std::string k(key);
   while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6)) * 1024;
+    if (line.rfind(k, 0) == 0) return std::stol(line.substr(k.size())) * 1024;
   return 0;
 }
+}  // namespace
+
+long peak_rss_bytes() { return status_kb("VmHWM:"); }
+long current_rss_bytes() { return status_kb("VmRSS:"); }
 
 std::string read_until_closed(int fd) {
   std::string text;

@@ -26,8 +26,12 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
                                 StageTimer& timer) {
   Reconstruction3d r;
   timer.start("bc0");
-  const auto spanning = spanning_triangles(dt, all_triangles(dt));
-  r.bc0 = o.bc0 == Bc0Kind::greedy ? greedy_bc0(dt, spanning) : local_bc0(dt, spanning);
+  if (o.given_bc0) {
+    r.bc0 = *o.given_bc0;
+  } else {
+    const auto spanning = spanning_triangles(dt, all_triangles(dt));
+    r.bc0 = o.bc0 == Bc0Kind::greedy ? greedy_bc0(dt, spanning) : local_bc0(dt, spanning);
+  }
   std::vector<std::uint8_t> wall(dt.num_triangles(), 0);
   for (TriangleId t : r.bc0) wall[t] = 1;
   LabelState3d s{&dt, {}};

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "exact_sphere.h"
 #include "ishape/core/errors.h"
 
 namespace ishape {
@@ -50,7 +51,7 @@ Ball circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Poin
   const double r = double(std::sqrt(ox * ox + oy * oy + oz * oz));
   const double longest = double(std::sqrt(std::max({a2, b2, c2})));
   const double conditioning = longest * longest * longest / std::max(double(std::fabs(det)), 1e-300);
-  if (!std::isfinite(r) || !std::isfinite(conditioning) || conditioning > 1e15)
+  if (!std::isfinite(r) || !std::isfinite(conditioning) || conditioning > 1e12)  // nearly flat
     return {{p0.x, p0.y, p0.z}, std::numeric_limits<double>::infinity()};
   const double margin = r * (1e-9 + 1e-16 * conditioning) + 1e-12 * scale;
   return {{double(p0.x + ox), double(p0.y + oy), double(p0.z + oz)}, r + 2 * margin};
@@ -109,7 +110,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   std::vector<VertexId> missing;
   for (;;) {
     ++out.rounds;
-    if (out.rounds > 100) throw std::logic_error("certified_tile_delaunay: no certificate after 100 rounds");
+    if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
     std::sort(local.begin(), local.end());
     std::vector<Point3> p(local.size());
     for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]];
@@ -137,13 +138,24 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       if (halo_covers_all) return;
       const auto& v = dt.cell_v[c];
       if (!dt.is_infinite(c)) {
-        const Ball b = circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], scale);
+        Ball b = circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], scale);
         if (inside_halo(b, global, halo)) return;
-        if (std::isinf(b.radius)) {
-          for (VertexId q = 0; q < points.size(); ++q) note_missing(q);
-          return;
+        if (std::isinf(b.radius)) {  // nearly flat: the sphere from exact constructions
+          const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
+          b = Ball{sure.center, sure.radius};
+          if (inside_halo(b, global, halo)) return;
         }
-        buckets.for_each_near(b.center, b.radius, note_missing);
+        // One violating point is enough to know the cell is not certified: the next round
+        // doubles the halo (below) and fetches it. Fetching every point in the spheres of a first
+        // triangulation would fetch nearly everything (the local cells of a surface patch have
+        // huge spheres); growing the halo fetches what the true stars reach, in log rounds.
+        VertexId best = kNone;
+        auto first_free = [&](VertexId q) {
+          if (!mark[q]) best = q;
+          return best != kNone;
+        };
+        buckets.for_each_near(b.center, b.radius, first_free);
+        if (best != kNone) note_missing(best);
         return;
       }
       // A hull facet: seen from the finite cell behind it, oriented away from that cell.
@@ -157,7 +169,16 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       const Vec ab = sub(dt.points[fv[kOutward[j][1]]], a), ac = sub(dt.points[fv[kOutward[j][2]]], a);
       const Vec n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
       const double margin = 1e-12 * norm(ab) * norm(ac) * scale + 1e-300;
-      buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, note_missing);
+      // One point per facet, the farthest beyond it.
+      VertexId best = kNone;
+      double best_value = 0;
+      buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) {
+        if (mark[q]) return;
+        const Point3& p = points[q];
+        const double value = n[0] * (p.x - a.x) + n[1] * (p.y - a.y) + n[2] * (p.z - a.z);
+        if (best == kNone || value > best_value) best = q, best_value = value;
+      });
+      if (best != kNone) note_missing(best);
     };
     out.owned.assign(local.size(), 0);
     for (VertexId q = 0; q < local.size(); ++q) out.owned[q] = mark[local[q]] == 2;
@@ -170,6 +191,9 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           for (CellId c : dt.tri_c[u]) certify(c);
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
+    h *= 2;
+    halo = tile.grown(h);
+    add_halo_box();
   }
   out.global = std::move(local);
   return out;

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 #include <stdexcept>
 
@@ -104,6 +105,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
 
   // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
   std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
+  std::mutex progress_mutex;
+  std::size_t tiles_done = 0, points_done = 0;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       Tile& t = tiles[i];
@@ -115,6 +118,10 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
       t.in_bc0.assign(dt.num_triangles(), 0);
       t.edge_done.assign(dt.num_edges(), 0);
+      if (options.progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(++tiles_done, tiles.size(), points_done += t.owned.size());
+      }
     }
   });
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();

@@ -167,6 +167,20 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
   EXPECT_EQ(run("reconstruct " + fa + " -o " + pa + " -q --threads 1").code, 0);
   EXPECT_EQ(run("reconstruct " + fb + " -o " + pb + " -q --threads 2").code, 0);
   EXPECT_EQ(slurp(pa), slurp(pb));
+  // Tiled (27 tiles of about 75 points, 2 threads): the same files as one tile.
+  const std::string ta = dir() + "/ta.ply", ba = dir() + "/ba.ply", tb = dir() + "/tb.ply";
+  EXPECT_EQ(run("bc0 " + fa + " -o " + ba + " -q").code, 0);
+  const Result tiled = run("bc0 " + fb + " -o " + tb + " -q --threads 2 --tile-size 0.7 --report " + dir() + "/tiled.json");
+  EXPECT_EQ(tiled.code, 0) << tiled.err;
+  EXPECT_EQ(slurp(ba), slurp(tb));
+  EXPECT_NE(slurp(dir() + "/tiled.json").find("\"closure_rounds\""), std::string::npos);
+  EXPECT_EQ(run("reconstruct " + fb + " -o " + ta + " -q --threads 2 --tile-size 0.7").code, 0);
+  EXPECT_EQ(slurp(pa), slurp(ta));
+  // The greedy BC0 does not tile; 2D input is not tiled.
+  const Result greedy = run("bc0 " + fb + " -o " + tb + " -q --bc0 greedy --tile-size 0.7");
+  EXPECT_EQ(greedy.code, 2);
+  EXPECT_NE(greedy.err.find("one-tile reference"), std::string::npos) << greedy.err;
+  EXPECT_EQ(run("bc0 " + fb + " -o " + tb + " -q --bc0 greedy --tile-size 100").code, 0);  // one tile
   // 2D: a shuffled copy of a curve sample gives the same polygon file.
   std::string c2, d2;
   std::vector<std::string> lines2;
@@ -203,6 +217,8 @@ TEST(CliErrors, CheckComparesConfigurations) {
        at = json.find("\"surface_hash\"", at + 1))
     ++configurations;
   EXPECT_EQ(configurations, 4u) << json;
+  r = run("check " + in + " --tile-sizes 0,0.8 --threads 1,2 --shuffle 0 -q");
+  EXPECT_EQ(r.code, 0) << r.err;
   r = run("check " + dir() + "/missing.xyz -q");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -213,6 +229,8 @@ TEST(CliErrors, UsageErrorsExitWithTwo) {
   const std::string in = file("ok.xy", "0 0\n1 0\n0 1\n1 1\n");
   EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.png").code, 2);
   EXPECT_EQ(run("reconstruct " + in).code, 2);
+  EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.obj --tile-size 0.5").code, 2);  // 2D: not tiled
+  EXPECT_EQ(run("reconstruct " + in + " -o " + dir() + "/x.obj --tile-size -1").code, 2);
   EXPECT_EQ(run("frobnicate").code, 2);
 }
 

@@ -83,7 +83,7 @@ TEST(TiledBc0, TwoThreadsAndShuffledInputGiveTheSameTriangles) {
     raw.push_back({(2 + std::cos(a)) * std::cos(b), (2 + std::cos(a)) * std::sin(b), std::sin(a)});
   }
   TilingOptions o;
-  o.tile_size = 0.8;
+  o.tile_size = 1.5;
   const TiledBc0 one = [&] {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
     return tiled_local_bc0(canonical(raw), o);

@@ -6,6 +6,8 @@ namespace ishape {
 
 // Peak resident memory of this process in bytes (VmHWM), 0 where /proc is not available.
 long peak_rss_bytes();
+// Resident memory now (VmRSS), 0 where /proc is not available.
+long current_rss_bytes();
 
 // Everything readable from a file descriptor until end of file (a child's pipe); closes it.
 std::string read_until_closed(int fd);

@@ -31,6 +31,8 @@ struct Reconstruct3dOptions {
   Stage3d stop_after = Stage3d::fairing;
   bool fairing = false;  // Algorithm 10; off by default (docs/decisions-3d-surface.md)
   bool connect = true;   // join inside pieces and outside cavities (ditto)
+  // BC0 computed elsewhere (the tiles), sorted triangle ids of `dt`; used instead of computing it.
+  const std::vector<TriangleId>* given_bc0 = nullptr;
 };
 
 struct Reconstruction3d {

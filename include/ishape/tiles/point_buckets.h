@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "ishape/core/types.h"
@@ -37,7 +38,8 @@ class PointBuckets {
   PointBuckets(std::span<const Point3> points, double per_bucket = 16);
 
   const Box3& box() const { return box_; }
-  // Calls f(id) for every point whose distance to `center` may be at most `radius`.
+  // Calls f(id) for every point whose distance to `center` may be at most `radius`; stops when
+  // f returns true (if it returns bool).
   template <class F>
   void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
   // Calls f(id) for every point q whose value n·(q − a) may be at least -margin.
@@ -77,7 +79,13 @@ void PointBuckets::for_each_near(const std::array<double, 3>& c, double radius, 
         for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
           const Point3& p = points_[ids_[s]];
           const double dx = p.x - c[0], dy = p.y - c[1], dz = p.z - c[2];
-          if (dx * dx + dy * dy + dz * dz <= r2) f(ids_[s]);
+          if (dx * dx + dy * dy + dz * dz <= r2) {
+            if constexpr (std::is_same_v<decltype(f(ids_[s])), bool>) {
+              if (f(ids_[s])) return;
+            } else {
+              f(ids_[s]);
+            }
+          }
         }
       }
 }

@@ -18,8 +18,9 @@ namespace ishape {
 // circumsphere, an infinite cell (a hull facet) when none may lie beyond the facet's plane; both
 // tests are conservative (margins cover the floating-point error of the circumcentre and the
 // plane), so a point on the sphere or the plane is fetched too, and CGAL's symbolic perturbation
-// then decides the same way as in the global triangulation. Points that may violate are added
-// and the triangulation is rebuilt until nothing is missing.
+// then decides the same way as in the global triangulation. While a needed cell is not
+// certified, the halo doubles (and one violating point per such cell is fetched) and the
+// triangulation is rebuilt; nearly flat cells get their sphere from exact constructions.
 struct TileDelaunay {
   std::vector<VertexId> global;     // local vertex -> global id, ascending (so local order = global order)
   std::vector<std::uint8_t> owned;  // per local vertex

@@ -1,6 +1,7 @@
 // include/ishape/tiles/tiled_bc0.h
 #pragma once
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -12,6 +13,8 @@ struct TilingOptions {
   double tile_size = 0;       // side of the grid's cubes; 0 or more than the extent: one tile
   double initial_halo = -1;   // < 0: from the owned points' spacing (estimate_halo)
   bool keep_cells = true;     // deliver the owned cells (for the global stages)
+  // Called after each tile's triangulation (from worker threads, one call at a time).
+  std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_done)> progress;
 };
 
 // The tile grid: cubes of side `tile_size` from the box's low corner.

@@ -1,0 +1,24 @@
+#include "exact_sphere.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <cmath>
+
+namespace ishape::detail {
+SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3) {
+  using K = CGAL::Exact_predicates_exact_constructions_kernel;
+  auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
+  const K::Point_3 a = P(p0);
+  const K::Point_3 c = CGAL::circumcenter(a, P(p1), P(p2), P(p3));
+  const auto r2 = CGAL::to_interval(CGAL::squared_distance(c, a)).second;
+  SureBall b;
+  double slack = 0;
+  const std::pair<double, double> x[3] = {CGAL::to_interval(c.x()), CGAL::to_interval(c.y()), CGAL::to_interval(c.z())};
+  for (int k = 0; k < 3; ++k) {
+    b.center[k] = 0.5 * (x[k].first + x[k].second);
+    slack = std::max(slack, x[k].second - x[k].first);
+  }
+  b.radius = (std::sqrt(r2) + 2 * slack) * (1 + 1e-12);
+  return b;
+}
+}  // namespace ishape::detail

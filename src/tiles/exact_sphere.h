@@ -1,0 +1,16 @@
+// src/tiles/exact_sphere.h — CGAL's exact constructions for the nearly flat cells, kept in one
+// translation unit.
+#pragma once
+#include <array>
+
+#include "ishape/core/types.h"
+
+namespace ishape::detail {
+// A ball that surely contains the circumsphere of the tetrahedron p0..p3: the circumcentre and
+// squared radius computed exactly (CGAL's lazy exact kernel), rounded outward.
+struct SureBall {
+  std::array<double, 3> center;
+  double radius;
+};
+SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3);
+}  // namespace ishape::detail

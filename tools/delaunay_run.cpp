@@ -1,0 +1,78 @@
+#include "delaunay_run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "ishape/tiles/tiled_bc0.h"
+
+namespace ishape::cli {
+
+namespace {
+TriangleId triangle_of(const FlatDt3& dt, const std::array<VertexId, 3>& v) {
+  const std::array<VertexId, 2> ab{v[0], v[1]};
+  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
+  if (e != dt.edge_v.end() && *e == ab)
+    for (TriangleId t : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
+      if (dt.tri_v[t] == v) return t;
+  throw std::logic_error("tiles: a BC0 triangle is not in the stitched triangulation");
+}
+}  // namespace
+
+DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
+                         const std::string& input, StageTimer& timer) {
+  DelaunayRun run;
+  if (common.tile_size <= 0) {
+    timer.start("delaunay");
+    run.dt = with_file(input, [&] { return delaunay_3d(points.points, worker_threads(common)); });
+    return run;
+  }
+  if (points.points.size() < 4)
+    throw InputError(input + ": only " + std::to_string(points.points.size()) +
+                     " point(s); at least 4 are needed in 3D");
+  TilingOptions options;
+  options.tile_size = common.tile_size;
+  const auto begin = std::chrono::steady_clock::now();
+  auto last = begin;
+  if (show_progress(common))
+    options.progress = [&](std::size_t done, std::size_t total, std::size_t points_done) {
+      const auto now = std::chrono::steady_clock::now();
+      if (done != total && now - last < std::chrono::seconds(1)) return;
+      last = now;
+      const double s = std::chrono::duration<double>(now - begin).count();
+      std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s, %.0f MB in use\n", done, total,
+                   double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
+    };
+  timer.start("tiles");
+  const TileGrid grid = make_tile_grid(bounding_box(points.points), common.tile_size);
+  if (kind == Bc0Kind::greedy && grid.size() > 1)
+    throw UsageError("--bc0 greedy is the one-tile reference (its closure cascades do not tile, "
+                     "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(common.tile_size) +
+                     " there are " + std::to_string(grid.size()) + " tiles: use --bc0 local");
+  TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points.points, options); });
+  timer.start("stitch");
+  run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
+  std::vector<TriangleId> bc0;
+  bc0.reserve(tiled.triangles.size());
+  for (const auto& v : tiled.triangles) bc0.push_back(triangle_of(run.dt, v));
+  std::sort(bc0.begin(), bc0.end());
+  run.bc0 = std::move(bc0);
+  run.spanning = tiled.spanning;
+  std::map<int, std::size_t> rounds;
+  for (int r : tiled.halo_rounds) ++rounds[r];
+  nlohmann::json hist = nlohmann::json::object();
+  for (const auto& [r, n] : rounds) hist[std::to_string(r)] = n;
+  run.tiling = {{"tile_size", grid.side},
+                {"grid", {grid.dims[0], grid.dims[1], grid.dims[2]}},
+                {"tiles", tiled.tiles},
+                {"points_per_tile", double(points.points.size()) / double(tiled.tiles)},
+                {"halo_rounds", hist},
+                {"local_points_per_point", double(tiled.local_points) / double(points.points.size())},
+                {"kruskal_candidates", tiled.candidates},
+                {"closure_rounds", tiled.closure_rounds},
+                {"closure_messages", tiled.messages},
+                {"closure_work_relative_to_one_tile", 1.0}};
+  return run;
+}
+
+}  // namespace ishape::cli

@@ -1,0 +1,26 @@
+// The 3D Delaunay triangulation a command works on, in core (one tile) or from the tiles
+// (--tile-size), where BC0 comes from the tiles too (tiles/tiled_bc0.h).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "cli_common.h"
+#include "ishape/core/bc0_kind.h"
+#include "ishape/delaunay/flat_dt3.h"
+
+namespace ishape::cli {
+
+struct DelaunayRun {
+  FlatDt3 dt;
+  std::optional<std::vector<TriangleId>> bc0;  // set for tiled runs: sorted ids of dt
+  std::size_t spanning = 0;                    // |S| of the tiled run
+  nlohmann::json tiling;                       // the report's "tiling" object (tiled runs)
+};
+
+// Stages "delaunay" (in core) or "tiles" and "stitch" (tiled). A tiled run with --bc0 greedy and
+// more than one tile is a usage error: the greedy BC0 is the one-tile reference.
+DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
+                         const std::string& input, StageTimer& timer);
+
+}  // namespace ishape::cli
