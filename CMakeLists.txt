@@ -21,6 +21,7 @@ option(ISHAPE_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)
+find_package(zstd REQUIRED)
 include(CGAL_TBB_support)  # CGAL::TBB_support: parallel 3D Delaunay (needs TBB found first)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -96,8 +97,9 @@ add_library(ishape_tiles
   src/tiles/point_buckets.cpp
   src/tiles/tile_delaunay.cpp
   src/tiles/tiled_bc0.cpp
+  src/tiles/tile_store.cpp
   src/tiles/exact_sphere.cpp)
-target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb PRIVATE CGAL::CGAL)
+target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb PRIVATE CGAL::CGAL zstd::libzstd_shared)
 
 # --- the command line ----------------------------------------------------------------------------
 add_executable(ishape

@@ -27,7 +27,8 @@ add_executable(ishape_tests
   e2e/ground_truth_2d_test.cpp
   e2e/cli_errors_test.cpp
   e2e/surface_3d_quality_test.cpp
-  tiles/tiled_bc0_test.cpp)
+  tiles/tiled_bc0_test.cpp
+  tiles/tile_store_test.cpp)
 target_link_libraries(ishape_tests PRIVATE
   ishape_recon2d ishape_recon3d ishape_tiles ishape_label ishape_mesh ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
   GTest::gtest_main)

@@ -21,6 +21,44 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
                  "3D: split the points into cubes of this side (input units), triangulate each "
                  "with a certified halo and stitch BC0 exactly (same result); 0 (default): one tile")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--work-dir", opts.work_dir,
+                 "tiled runs: keep the tile files here (zstd, checked on reading) instead of a "
+                 "temporary directory; an interrupted run leaves them for --resume");
+  app.add_flag("--keep-work-dir", opts.keep_work_dir, "tiled runs: do not remove the tile files at the end");
+  app.add_flag("--resume", opts.resume,
+               "tiled runs: reuse the intact tile files of the same run in --work-dir (damaged ones "
+               "are recomputed)");
+  app.add_option_function<std::string>(
+         "--memory-limit", [&opts](const std::string& s) {
+           try {
+             opts.memory_limit = parse_byte_size(s);
+           } catch (const UsageError& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "tiled runs: keep at most half of this in tile triangulations, the rest in the store "
+         "(e.g. 2G, 512M)")
+      ->type_name("SIZE");
+}
+
+std::uint64_t parse_byte_size(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  const std::string unit = text.substr(used);
+  double scale = 0;
+  if (unit.empty() || unit == "B") scale = 1;
+  else if (unit == "K" || unit == "KB" || unit == "KiB") scale = 1024.0;
+  else if (unit == "M" || unit == "MB" || unit == "MiB") scale = 1024.0 * 1024;
+  else if (unit == "G" || unit == "GB" || unit == "GiB") scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T" || unit == "TB" || unit == "TiB") scale = 1024.0 * 1024 * 1024 * 1024;
+  if (used == 0 || scale == 0 || !(value > 0) || value * scale > 1e18)
+    throw UsageError("--memory-limit " + text + ": expected a positive size such as 2G, 512M or 1000000");
+  return std::uint64_t(value * scale);
 }
 
 int worker_threads(const CommonOptions& opts) {

@@ -24,7 +24,16 @@ struct CommonOptions {
   bool progress = false;  // stage lines on stderr; on by default when stderr is a terminal
   int threads = 0;        // 0: all cores
   double tile_size = 0;   // 3D: side of the tiles' cubes, in input units; 0: one tile (in core)
+  // The tile store (tiled runs): files in work_dir (default: a temporary directory), removed at
+  // the end unless keep_work_dir; resume reuses a previous run's intact files.
+  std::string work_dir;
+  bool keep_work_dir = false;
+  bool resume = false;
+  std::uint64_t memory_limit = 0;  // bytes; 0: no limit
 };
+
+// "2G", "512M", "64K" or bytes (binary units: 1G = 2^30 bytes); throws UsageError otherwise.
+std::uint64_t parse_byte_size(const std::string& text);
 
 // Limits TBB to `threads` workers while alive (results never depend on it: contract 2).
 class ThreadLimit {

@@ -1,7 +1,10 @@
 #include "delaunay_run.h"
 
+#include <stdlib.h>
+
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "ishape/tiles/tiled_bc0.h"
@@ -17,6 +20,33 @@ TriangleId triangle_of(const FlatDt3& dt, const std::array<VertexId, 3>& v) {
       if (dt.tri_v[t] == v) return t;
   throw std::logic_error("tiles: a BC0 triangle is not in the stitched triangulation");
 }
+// The work directory of a tiled run: the given one, or a new temporary one; the tile files go at
+// the end unless kept (and, for a given directory, stay when the run fails, for --resume).
+class WorkDir {
+ public:
+  WorkDir(const CommonOptions& o) : keep_(o.keep_work_dir), given_(!o.work_dir.empty()) {
+    if (given_) {
+      path_ = o.work_dir;
+      return;
+    }
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/ishape-work-XXXXXX";
+    if (!::mkdtemp(pattern.data())) throw OutputError(pattern + ": cannot create a temporary work directory");
+    path_ = pattern;
+  }
+  ~WorkDir() {
+    if (!keep_ && !given_) {
+      std::error_code ec;
+      std::filesystem::remove_all(path_, ec);
+    }
+  }
+  const std::string& path() const { return path_; }
+  bool keep() const { return keep_; }
+
+ private:
+  std::string path_;
+  bool keep_, given_;
+};
 }  // namespace
 
 DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
@@ -49,7 +79,26 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     throw UsageError("--bc0 greedy is the one-tile reference (its closure cascades do not tile, "
                      "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(common.tile_size) +
                      " there are " + std::to_string(grid.size()) + " tiles: use --bc0 local");
+  if (common.resume && common.work_dir.empty())
+    throw UsageError("--resume needs --work-dir: the directory of the run to resume");
+  const bool use_store = !common.work_dir.empty() || common.memory_limit > 0 || common.keep_work_dir;
+  std::optional<WorkDir> work;
+  std::optional<TileStore> store;
+  if (use_store && grid.size() > 1) {
+    work.emplace(common);
+    store.emplace(work->path(), tiling_run_key(points.points, options));
+    options.store = &*store;
+    options.resume = common.resume;
+    if (common.memory_limit > 0) options.keep_bytes = common.memory_limit / 2;
+    if (!common.quiet)
+      options.notice = [](const std::string& line) { std::fprintf(stderr, "ishape: warning: %s\n", line.c_str()); };
+  }
   TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points.points, options); });
+  std::vector<std::uint32_t> grid_tiles;
+  for (const Point3& p : points.points) grid_tiles.push_back(grid.tile_of(p));
+  std::sort(grid_tiles.begin(), grid_tiles.end());
+  grid_tiles.erase(std::unique(grid_tiles.begin(), grid_tiles.end()), grid_tiles.end());
+  if (store && !work->keep()) store->remove_files(grid_tiles);
   timer.start("stitch");
   run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
   std::vector<TriangleId> bc0;
@@ -72,6 +121,13 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"closure_rounds", tiled.closure_rounds},
                 {"closure_messages", tiled.messages},
                 {"closure_work_relative_to_one_tile", 1.0}};
+  if (store) {
+    run.tiling["work_dir"] = work->keep() ? nlohmann::json(work->path()) : nlohmann::json(nullptr);
+    run.tiling["tiles_resumed"] = tiled.resumed;
+    run.tiling["tiles_recomputed"] = tiled.recomputed;
+    run.tiling["triangulations_read_back"] = tiled.reloads;
+    run.tiling["memory_limit_bytes"] = common.memory_limit;
+  }
   return run;
 }
 

@@ -5,11 +5,14 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <mutex>
+#include <atomic>
+#include <bit>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "ishape/bc/spanning_triangles.h"
+#include "ishape/core/canonical_hash.h"
 #include "ishape/core/union_find.h"
 #include "ishape/tiles/tile_delaunay.h"
 
@@ -57,7 +60,8 @@ using Triple = std::array<VertexId, 3>;
 
 struct Tile {
   std::vector<VertexId> owned;  // global ids, ascending
-  TileDelaunay td;
+  TileDelaunay td;              // td.dt is empty while the triangulation is only in the store
+  bool kept = true;             // td.dt stays in memory between the phases
   std::vector<std::uint8_t> in_bc0, edge_done;  // per local triangle, per local edge
   std::vector<TriangleId> work;
   std::vector<Triple> inbox, outbox;
@@ -85,6 +89,43 @@ TriangleId find_triangle(const Tile& t, const Triple& g) {
       if (dt.tri_v[u] == l) return u;
   throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
 }
+
+// Roughly the bytes a tile's triangulation holds (its largest arrays).
+std::size_t bytes_of(const FlatDt3& dt) {
+  return dt.points.capacity() * sizeof(Point3) + dt.cell_v.capacity() * 48 + dt.tri_v.capacity() * 48 +
+         dt.edge_v.capacity() * 12 + dt.edge_tris.capacity() * 4 + dt.vertex_cells.capacity() * 8;
+}
+
+FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
+                std::vector<std::array<VertexId, 4>> cells) {
+  std::vector<Point3> p(global.size());
+  for (std::size_t i = 0; i < global.size(); ++i) p[i] = points[global[i]];
+  return flat_dt3_from_cells(std::move(p), std::move(cells));
+}
+}  // namespace
+
+std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions& options) {
+  SimplexSetHash h;
+  for (const Point3& p : points) h.add(std::array<Point3, 1>{p});
+  std::uint64_t key = h.value() ^ (h.count() * 0x9e3779b97f4a7c15ull);
+  for (double x : {options.tile_size, options.initial_halo})
+    key = checksum64(&key, sizeof key) ^ std::bit_cast<std::uint64_t>(x);
+  return checksum64(&key, sizeof key);
+}
+
+namespace {
+// Makes td.dt present, reading it back from the store when it was dropped.
+void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
+          std::atomic<std::size_t>& reloads) {
+  if (t.kept || t.td.dt.num_cells() > 0) return;
+  TileRecord r = options.store->read_or_throw(grid_tile);
+  if (r.global != t.td.global) throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
+  t.td.dt = rebuild(points, t.td.global, std::move(r.cells));
+  ++reloads;
+}
+void unload(Tile& t) {
+  if (!t.kept) t.td.dt = FlatDt3{};
+}
 }  // namespace
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
@@ -107,17 +148,66 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
+  std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       Tile& t = tiles[i];
-      t.td = certified_tile_delaunay(points, buckets, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
+      bool done = false;
+      if (options.store && options.resume) {
+        TileStore::ReadResult got = options.store->read(grid_id[i]);
+        TileRecord& rec = got.record;
+        if (got.status == TileStore::Status::ok) {
+          std::vector<VertexId> owned_ids;  // the file must hold exactly this tile's points
+          for (std::size_t q = 0; q < rec.global.size(); ++q)
+            if (rec.owned[q]) owned_ids.push_back(rec.global[q]);
+          if (owned_ids != t.owned) got.status = TileStore::Status::damaged, got.problem = options.store->path(grid_id[i]) + ": holds other points";
+        }
+        if (got.status == TileStore::Status::ok) {
+          t.td.global = std::move(rec.global);
+          t.td.owned = std::move(rec.owned);
+          t.td.rounds = rec.rounds;
+          t.td.initial_halo = rec.initial_halo;
+          t.td.dt = rebuild(points, t.td.global, std::move(rec.cells));
+          candidates[i] = std::move(rec.candidates);
+          ++resumed, done = true;
+        } else if (got.status == TileStore::Status::damaged) {
+          ++recomputed;
+          if (options.notice) {
+            const std::lock_guard<std::mutex> lock(progress_mutex);
+            options.notice(got.problem + "; recomputing the tile");
+          }
+        }
+      }
+      if (!done) {
+        t.td = certified_tile_delaunay(points, buckets, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
+        const FlatDt3& dt = t.td.dt;
+        std::vector<TriangleId> mine;
+        for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+          if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
+        for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
+        if (options.store) {
+          TileRecord rec;
+          rec.tile = grid_id[i];
+          rec.global = t.td.global;
+          rec.owned = t.td.owned;
+          rec.cells = dt.cell_v;
+          rec.candidates = candidates[i];
+          rec.rounds = t.td.rounds;
+          rec.initial_halo = t.td.initial_halo;
+          options.store->write(rec);
+        }
+      }
       const FlatDt3& dt = t.td.dt;
-      std::vector<TriangleId> mine;
-      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-        if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
-      for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
       t.in_bc0.assign(dt.num_triangles(), 0);
       t.edge_done.assign(dt.num_edges(), 0);
+      if (options.store) {  // keep the triangulation while the budget allows
+        const std::size_t bytes = bytes_of(dt);
+        std::size_t was = kept_bytes.load();
+        t.kept = false;
+        while (was + bytes <= options.keep_bytes && !(t.kept = kept_bytes.compare_exchange_weak(was, was + bytes))) {
+        }
+        unload(t);
+      }
       if (options.progress) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(++tiles_done, tiles.size(), points_done += t.owned.size());
@@ -125,6 +215,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   });
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
+  r.resumed = resumed, r.recomputed = recomputed;
 
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
@@ -152,6 +243,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         Tile& t = tiles[i];
+        if (t.inbox.empty()) continue;
+        load(t, grid_id[i], points, options, reloads);
         const FlatDt3& dt = t.td.dt;
         for (const Triple& g : t.inbox) {
           const TriangleId u = find_triangle(t, g);
@@ -177,6 +270,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
             }
           }
         }
+        unload(t);
       }
     });
     for (Tile& t : tiles) {  // deliver in tile order
@@ -187,7 +281,9 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   }
 
   // The result, and every cell once (from the tile owning its smallest vertex).
-  for (Tile& t : tiles) {
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    Tile& t = tiles[i];
+    load(t, grid_id[i], points, options, reloads);
     const FlatDt3& dt = t.td.dt;
     for (TriangleId u = 0; u < dt.num_triangles(); ++u)
       if (t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
@@ -205,6 +301,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     t = Tile{};
   }
   std::sort(r.triangles.begin(), r.triangles.end());
+  r.reloads = reloads;
   return r;
 }
 

@@ -196,6 +196,57 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
   EXPECT_EQ(slurp(dir() + "/c.obj"), slurp(dir() + "/d.obj"));
 }
 
+TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
+  std::string pts;
+  std::uint64_t s = 3;
+  auto u = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 1500; ++i) pts += std::to_string(u()) + " " + std::to_string(u()) + " " + std::to_string(u()) + "\n";
+  const std::string in = file("work_dir_input.xyz", pts), work = dir() + "/work", one = dir() + "/wd_one.ply";
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  std::filesystem::remove_all(work);
+  ASSERT_EQ(run("bc0 " + in + " -o " + one + " -q").code, 0);
+  // Kept files, then damaged ones: --resume recomputes them (a warning each) and the result is the same.
+  const std::string kept = dir() + "/wd_kept.ply", resumed = dir() + "/wd_resumed.ply";
+  ASSERT_EQ(run("bc0 " + in + " -o " + kept + " -q --tile-size 0.34 --work-dir " + work + " --keep-work-dir").code, 0);
+  EXPECT_EQ(slurp(one), slurp(kept));
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(work)) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 27u);
+  std::string bytes = slurp(files[3]);
+  bytes[bytes.size() - 5] ^= 0x21;
+  std::ofstream(files[3], std::ios::binary | std::ios::trunc) << bytes;
+  std::filesystem::resize_file(files[4], 30);
+  const Result r = run("bc0 " + in + " -o " + resumed + " --tile-size 0.34 --work-dir " + work + " --resume --report " +
+                       dir() + "/wd.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(one), slurp(resumed));
+  EXPECT_NE(r.err.find(files[3] + ": corrupted payload"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(files[4] + ": truncated"), std::string::npos) << r.err;
+  const std::string report = slurp(dir() + "/wd.json");
+  EXPECT_NE(report.find("\"tiles_resumed\": 25"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"tiles_recomputed\": 2"), std::string::npos) << report;
+  EXPECT_FALSE(std::filesystem::exists(work));  // a completed run removes its files unless kept
+  // A memory limit so small that every triangulation is read back: the same file.
+  const std::string limited = dir() + "/wd_limited.ply";
+  EXPECT_EQ(run("bc0 " + in + " -o " + limited + " -q --tile-size 0.34 --memory-limit 64K").code, 0);
+  EXPECT_EQ(slurp(one), slurp(limited));
+  // Usage and work-directory errors.
+  EXPECT_EQ(run("bc0 " + in + " -o " + limited + " --tile-size 0.34 --resume").code, 2);
+  EXPECT_EQ(run("bc0 " + in + " -o " + limited + " --memory-limit 2X").code, 2);
+  const Result blocked = run("bc0 " + in + " -o " + dir() + "/wd_blocked.ply --tile-size 0.34 --work-dir " + in + "/sub");
+  EXPECT_EQ(blocked.code, 3);
+  EXPECT_EQ(lines(blocked.err), 1) << blocked.err;
+  EXPECT_NE(blocked.err.find("cannot create the work directory"), std::string::npos) << blocked.err;
+  EXPECT_FALSE(std::filesystem::exists(dir() + "/wd_blocked.ply"));
+}
+
 TEST(CliErrors, CheckComparesConfigurations) {
   std::string text;
   std::uint64_t s = 11;

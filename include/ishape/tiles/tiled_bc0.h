@@ -1,11 +1,15 @@
 // include/ishape/tiles/tiled_bc0.h
 #pragma once
 #include <array>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "ishape/tiles/point_buckets.h"
+#include "ishape/tiles/tile_store.h"
 
 namespace ishape {
 
@@ -15,7 +19,19 @@ struct TilingOptions {
   bool keep_cells = true;     // deliver the owned cells (for the global stages)
   // Called after each tile's triangulation (from worker threads, one call at a time).
   std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_done)> progress;
+  // The tile store (tile_store.h), or none: then every tile stays in memory. With a store, each
+  // tile's triangulation and candidates are written as soon as they are computed, and the
+  // triangulation stays in memory only while the kept ones total at most `keep_bytes`; the
+  // closure rounds and the final gathering read the others back.
+  const TileStore* store = nullptr;
+  bool resume = false;  // reuse the store's intact files of this run; damaged ones are recomputed
+  std::size_t keep_bytes = std::numeric_limits<std::size_t>::max();
+  std::function<void(const std::string&)> notice;  // one line per recomputed damaged file
 };
+
+// The key of a tiled run: a hash of the point set, the tile size and the first halo, so a store's
+// files are reused only by the same run.
+std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions& options);
 
 // The tile grid: cubes of side `tile_size` from the box's low corner.
 struct TileGrid {
@@ -48,6 +64,8 @@ struct TiledBc0 {
   std::size_t messages = 0;                         // triangles sent between tiles
   std::vector<int> halo_rounds;                     // per non-empty tile
   std::size_t local_points = 0;                     // Σ over tiles of owned + halo points
+  std::size_t resumed = 0, recomputed = 0;          // tiles read from the store, damaged files redone
+  std::size_t reloads = 0;                          // triangulations read back from the store
 };
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);

@@ -1,0 +1,73 @@
+// include/ishape/tiles/tile_store.h
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ishape/core/errors.h"
+#include "ishape/core/types.h"
+
+namespace ishape {
+
+// What one tile computes, as the store keeps it: its certified triangulation (local vertex ids,
+// the local infinite vertex = global.size()) and its local Kruskal candidates (global ids).
+struct TileRecord {
+  std::uint32_t tile = 0;                                         // index in the tile grid
+  std::vector<VertexId> global;                                   // local -> global id, ascending
+  std::vector<std::uint8_t> owned;                                // per local vertex
+  std::vector<std::array<VertexId, 4>> cells;                     // canonical order (FlatDt3::cell_v)
+  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates;  // (λ², global triple)
+  std::int32_t rounds = 0;
+  double initial_halo = 0;
+};
+
+// Per-tile files in a work directory (DESIGN.md §4): `tile_<index>.ist`, each a 80-byte header
+// (magic "ISHPTILE", format version, tile index, the run's key, the four counts, payload and
+// compressed sizes, a checksum of the payload) and the payload compressed with zstd. Files are
+// written to a temporary name and renamed, so a file that exists is complete unless damaged
+// afterwards; reading checks everything and never returns a damaged record.
+//
+// `run_key` identifies the run (the point set and the tiling): a file of another run is not
+// reused by --resume.
+class TileStore {
+ public:
+  TileStore(std::string dir, std::uint64_t run_key);
+
+  const std::string& dir() const { return dir_; }
+  std::string path(std::uint32_t tile) const;
+
+  // Throws OutputError naming the file (disk full, no permission).
+  void write(const TileRecord& record) const;
+
+  enum class Status { ok, missing, damaged };
+  struct ReadResult {
+    Status status = Status::missing;
+    std::string problem;  // for damaged: "<file>: <what is wrong>"
+    TileRecord record;
+  };
+  ReadResult read(std::uint32_t tile) const;
+  // The record, or TileStoreError with the problem (a file this run wrote must be intact).
+  TileRecord read_or_throw(std::uint32_t tile) const;
+
+  // Removes these tiles' files, and the directory if it is then empty.
+  void remove_files(std::span<const std::uint32_t> tiles) const;
+
+ private:
+  std::string dir_;
+  std::uint64_t run_key_;
+};
+
+// A tile file is damaged, truncated or missing when the run needs it (a work-directory failure,
+// like a full disk: exit code 3).
+class TileStoreError : public OutputError {
+ public:
+  using OutputError::OutputError;
+};
+
+// A 64-bit checksum of bytes (splitmix64 over little-endian words), for the tile files.
+std::uint64_t checksum64(const void* data, std::size_t size);
+
+}  // namespace ishape

@@ -1,0 +1,152 @@
+// Tile files: round trip, and every kind of damage is detected (never a wrong record); a tiled
+// run that reads its triangulations back from the store, or resumes from damaged files, equals
+// the in-memory run.
+#include "ishape/tiles/tile_store.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "ishape/core/canonical_points.h"
+#include "ishape/tiles/tiled_bc0.h"
+#include "test_paths.h"
+
+namespace ishape {
+
+namespace {
+TileRecord sample_record(std::uint32_t tile) {
+  TileRecord r;
+  r.tile = tile;
+  for (VertexId v = 0; v < 300; ++v) r.global.push_back(3 * v + 1), r.owned.push_back(v % 3 == 0);
+  for (VertexId c = 0; c < 1000; ++c) r.cells.push_back({c % 300, (c + 1) % 300, (c + 7) % 300, 300});
+  for (VertexId k = 0; k < 50; ++k) r.candidates.push_back({0.25 * k, {k, k + 1, k + 2}});
+  r.rounds = 3;
+  r.initial_halo = 0.125;
+  return r;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+void expect_same(const TileRecord& a, const TileRecord& b) {
+  EXPECT_EQ(a.tile, b.tile);
+  EXPECT_EQ(a.global, b.global);
+  EXPECT_EQ(a.owned, b.owned);
+  EXPECT_EQ(a.cells, b.cells);
+  EXPECT_EQ(a.candidates, b.candidates);
+  EXPECT_EQ(a.rounds, b.rounds);
+  EXPECT_EQ(a.initial_halo, b.initial_halo);
+}
+}  // namespace
+
+TEST(TileStore, RoundTripAndMissing) {
+  const TileStore store(test::temp_dir("store_round_trip"), 42);
+  EXPECT_EQ(store.read(5).status, TileStore::Status::missing);
+  const TileRecord r = sample_record(5);
+  store.write(r);
+  const TileStore::ReadResult got = store.read(5);
+  ASSERT_EQ(got.status, TileStore::Status::ok) << got.problem;
+  expect_same(got.record, r);
+  EXPECT_LT(std::filesystem::file_size(store.path(5)), 80 + 300 * 5 + 1000 * 16);  // compressed
+}
+
+TEST(TileStore, EveryDamageIsDetected) {
+  const TileStore store(test::temp_dir("store_damage"), 42);
+  store.write(sample_record(1));
+  const std::string path = store.path(1), good = read_all(path);
+  auto expect_damaged = [&](const std::string& bytes, const std::string& problem) {
+    write_all(path, bytes);
+    const TileStore::ReadResult got = store.read(1);
+    EXPECT_EQ(got.status, TileStore::Status::damaged) << problem;
+    EXPECT_NE(got.problem.find(problem), std::string::npos) << got.problem;
+    EXPECT_NE(got.problem.find(path), std::string::npos) << got.problem;
+    EXPECT_THROW(store.read_or_throw(1), TileStoreError);
+  };
+  expect_damaged(good.substr(0, 40), "truncated");
+  expect_damaged(good.substr(0, good.size() - 1), "truncated");
+  expect_damaged(good + "x", "trailing bytes");
+  std::string bad = good;
+  bad[0] = 'X';
+  expect_damaged(bad, "bad magic");
+  bad = good;
+  bad[8] = 9;  // version
+  expect_damaged(bad, "version");
+  for (std::size_t at : {std::size_t(90), good.size() / 2, good.size() - 3}) {
+    bad = good;
+    bad[at] = char(bad[at] ^ 0x5a);
+    expect_damaged(bad, "corrupted");
+  }
+  bad = good;
+  bad[72] = char(bad[72] ^ 1);  // the checksum itself
+  expect_damaged(bad, "checksum");
+  write_all(path, good);
+  EXPECT_EQ(store.read(1).status, TileStore::Status::ok);
+  // The same file under another run's key, or read as another tile, is not reused.
+  const TileStore other(store.dir(), 43);
+  EXPECT_NE(other.read(1).problem.find("another run"), std::string::npos);
+  std::filesystem::copy_file(path, store.path(2));
+  EXPECT_NE(store.read(2).problem.find("not tile 2"), std::string::npos);
+}
+
+TEST(TileStore, CannotCreateTheWorkDirectory) {
+  const std::string file = test::temp_dir("store_blocked") + "/plain_file";
+  write_all(file, "x");
+  EXPECT_THROW(TileStore(file + "/sub", 1), OutputError);
+}
+
+TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
+  std::vector<Point3> raw;
+  std::uint64_t s = 5;
+  auto u = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 3000; ++i) raw.push_back({u(), u(), u()});
+  const std::vector<Point3> points = canonicalize(std::move(raw), 3).points;
+  TilingOptions memory;
+  memory.tile_size = 0.34;  // 27 tiles
+  const TiledBc0 ref = tiled_local_bc0(points, memory);
+  ASSERT_GT(ref.tiles, 20u);
+
+  const std::string dir = test::temp_dir("store_tiled");
+  const TileStore store(dir, tiling_run_key(points, memory));
+  TilingOptions o = memory;
+  o.store = &store;
+  o.keep_bytes = 0;  // every triangulation read back for each closure round and the end
+  const TiledBc0 stored = tiled_local_bc0(points, o);
+  EXPECT_EQ(stored.triangles, ref.triangles);
+  EXPECT_EQ(stored.cells, ref.cells);
+  EXPECT_GT(stored.reloads, ref.tiles);
+
+  // Damage two files, remove one: --resume recomputes those and reuses the rest.
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), ref.tiles);
+  std::string bytes = read_all(files[0]);
+  bytes[bytes.size() / 2] ^= 0x10;
+  write_all(files[0], bytes);
+  write_all(files[1], read_all(files[1]).substr(0, 100));
+  std::filesystem::remove(files[2]);
+  std::vector<std::string> notices;
+  o.resume = true;
+  o.notice = [&](const std::string& line) { notices.push_back(line); };
+  const TiledBc0 resumed = tiled_local_bc0(points, o);
+  EXPECT_EQ(resumed.triangles, ref.triangles);
+  EXPECT_EQ(resumed.cells, ref.cells);
+  EXPECT_EQ(resumed.recomputed, 2u);
+  EXPECT_EQ(resumed.resumed, ref.tiles - 3);
+  EXPECT_EQ(notices.size(), 2u);
+  // A store of another run (other tile size) is never reused.
+  TilingOptions other = memory;
+  other.tile_size = 0.5;
+  EXPECT_NE(tiling_run_key(points, other), tiling_run_key(points, memory));
+}
+
+}  // namespace ishape
