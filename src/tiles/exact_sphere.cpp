@@ -1,6 +1,7 @@
 #include "exact_sphere.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cmath>
 
@@ -20,5 +21,11 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
   }
   b.radius = (std::sqrt(r2) + 2 * slack) * (1 + 1e-12);
   return b;
+}
+
+bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
+  return CGAL::side_of_bounded_sphere(P(p0), P(p1), P(p2), P(p3), P(q)) != CGAL::ON_UNBOUNDED_SIDE;
 }
 }  // namespace ishape::detail

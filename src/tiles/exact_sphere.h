@@ -13,4 +13,8 @@ struct SureBall {
   double radius;
 };
 SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3);
+
+// Whether q lies inside or on the circumsphere of p0..p3 (exact predicate): a point on it is a
+// violator too, for the perturbation to decide as in the global triangulation.
+bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q);
 }  // namespace ishape::detail

@@ -1,5 +1,7 @@
 #include "ishape/tiles/point_buckets.h"
 
+#include <nanoflann.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,6 +24,32 @@ Box3 bounding_box(std::span<const Point3> points) {
     for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c[k]), b.hi[k] = std::max(b.hi[k], c[k]);
   }
   return b;
+}
+
+namespace {
+struct Cloud {  // nanoflann's dataset interface
+  std::span<const Point3> points;
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t k) const {
+    return k == 0 ? points[i].x : k == 1 ? points[i].y : points[i].z;
+  }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, VertexId>;
+}  // namespace
+
+struct PointBuckets::Tree {
+  Cloud cloud;
+  KdTree index;
+  explicit Tree(std::span<const Point3> points)
+      : cloud{points}, index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+};
+
+PointBuckets::~PointBuckets() = default;
+
+std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2) const {
+  return tree_->index.knnSearch(c.data(), k, ids, d2);
 }
 
 PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : points_(points) {
@@ -65,6 +93,7 @@ PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : 
         Box3& b = block_tight_[(std::size_t(i / 4) * block_dims_[1] + j / 4) * block_dims_[2] + k / 4];
         for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], t.lo[a]), b.hi[a] = std::max(b.hi[a], t.hi[a]);
       }
+  tree_ = std::make_unique<Tree>(points);
 }
 
 std::array<int, 3> PointBuckets::cell_of(const std::array<double, 3>& p) const {

@@ -4,9 +4,11 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 #include "exact_sphere.h"
 #include "ishape/core/errors.h"
@@ -27,6 +29,14 @@ struct OwnedCloud {  // nanoflann's dataset interface over the owned points
 };
 
 using Vec = std::array<double, 3>;
+using CellKey = std::array<VertexId, 4>;
+struct CellKeyHash {
+  std::size_t operator()(const CellKey& k) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (VertexId v : k) h = (h ^ v) * 0xbf58476d1ce4e5b9ull, h ^= h >> 31;
+    return std::size_t(h);
+  }
+};
 Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 double norm(const Vec& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -108,6 +118,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   };
   add_halo_box();
   std::vector<VertexId> missing;
+  constexpr int kPatientRounds = 16;
+  std::unordered_set<CellKey, CellKeyHash> certified;  // global vertex ids, sorted; kNone: infinite
   for (;;) {
     ++out.rounds;
     if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
@@ -128,6 +140,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     const bool halo_covers_all = halo.contains(global);
     std::vector<std::uint8_t> checked(dt.num_cells(), 0);
     missing.clear();
+    std::vector<VertexId> near_ids;
+    std::vector<double> near_d2;
     auto note_missing = [&](VertexId v) {
       if (!mark[v]) mark[v] = 1, missing.push_back(v);
     };
@@ -137,25 +151,76 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       checked[c] = 1;
       if (halo_covers_all) return;
       const auto& v = dt.cell_v[c];
+      // A certified cell is final (no point not held lies in or on its sphere or beyond its
+      // plane, so no later fetch removes it): test each once, across rounds.
+      CellKey key;
+      for (int k = 0; k < 4; ++k) key[k] = v[k] == inf ? kNone : local[v[k]];
+      std::sort(key.begin(), key.end());
+      if (certified.count(key)) return;
       if (!dt.is_infinite(c)) {
         Ball b = circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], scale);
-        if (inside_halo(b, global, halo)) return;
+        if (inside_halo(b, global, halo)) return (void)certified.insert(key);
         if (std::isinf(b.radius)) {  // nearly flat: the sphere from exact constructions
           const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
           b = Ball{sure.center, sure.radius};
-          if (inside_halo(b, global, halo)) return;
+          if (inside_halo(b, global, halo)) return (void)certified.insert(key);
         }
-        // One violating point is enough to know the cell is not certified: the next round
-        // doubles the halo (below) and fetches it. Fetching every point in the spheres of a first
-        // triangulation would fetch nearly everything (the local cells of a surface patch have
-        // huge spheres); growing the halo fetches what the true stars reach, in log rounds.
-        VertexId best = kNone;
-        auto first_free = [&](VertexId q) {
-          if (!mark[q]) best = q;
-          return best != kNone;
+        auto violates = [&](VertexId q) {
+          return detail::in_or_on_sphere(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], points[q]);
         };
-        buckets.for_each_near(b.center, b.radius, first_free);
-        if (best != kNone) note_missing(best);
+        bool fetched = false, settled = false;
+        if (b.radius <= scale) {
+          // The point nearest the centre that is not held and lies in or on the sphere (CGAL's
+          // exact test) is fetched: the deepest violator, the likeliest global neighbour. The
+          // k-d tree search widens while the nearest points are held or outside yet within the
+          // conservative radius; when the k-th nearest is beyond it, the cell is certified.
+          const double r2 = b.radius * b.radius;
+          for (std::size_t k = 16; k <= 256 && !settled; k *= 4) {
+            near_ids.resize(k), near_d2.resize(k);
+            const std::size_t found = buckets.nearest(b.center, k, near_ids.data(), near_d2.data());
+            for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
+              if (!mark[near_ids[i]] && violates(near_ids[i])) {
+                note_missing(near_ids[i]), fetched = true;
+                break;
+              }
+            settled = fetched || found < k || near_d2[found - 1] > r2;
+          }
+        }
+        if (!settled) {
+          // Still open: scan for one point not held in or on the sphere. For a sphere larger than
+          // the model (a nearly flat cell on a planar part, whose far centre makes distances
+          // round away), first the points nearest the cell (its neighbours across the plane),
+          // then the half-space beyond the tangent plane at a vertex, which contains the ball
+          // (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0); its direction comes from
+          // the exact centre.
+          VertexId found_one = kNone;
+          auto take = [&](VertexId q) {
+            if (mark[q] || !violates(q)) return false;
+            found_one = q;
+            return true;
+          };
+          if (b.radius <= scale) {
+            buckets.for_each_near(b.center, b.radius, take);
+          } else {
+            const Point3& a = dt.points[v[0]];
+            for (std::size_t k = 16; k <= 256 && found_one == kNone; k *= 4) {
+              near_ids.resize(k), near_d2.resize(k);
+              const std::size_t found = buckets.nearest({a.x, a.y, a.z}, k, near_ids.data(), near_d2.data());
+              for (std::size_t i = 0; i < found && !take(near_ids[i]); ++i) {
+              }
+              if (found < k) break;
+            }
+            if (found_one == kNone) {
+              const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
+              Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
+              const double len = norm(u);
+              for (double& x : u) x /= len;
+              buckets.for_each_beyond({a.x, a.y, a.z}, u, 1e-9 * scale, take);
+            }
+          }
+          if (found_one != kNone) note_missing(found_one), fetched = true;
+        }
+        if (!fetched) certified.insert(key);
         return;
       }
       // A hull facet: seen from the finite cell behind it, oriented away from that cell.
@@ -169,16 +234,28 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       const Vec ab = sub(dt.points[fv[kOutward[j][1]]], a), ac = sub(dt.points[fv[kOutward[j][2]]], a);
       const Vec n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
       const double margin = 1e-12 * norm(ab) * norm(ac) * scale + 1e-300;
-      // One point per facet, the farthest beyond it.
+      // One point per facet: the one the global triangulation would join to it, i.e. whose
+      // sphere through the facet has its centre least far along the outward normal (points on
+      // the plane first); the new cell's own sphere is tested in the next round.
+      const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      const double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2], ac2 = ac[0] * ac[0] + ac[1] * ac[1] + ac[2] * ac[2];
+      const Vec nxab{n[1] * ab[2] - n[2] * ab[1], n[2] * ab[0] - n[0] * ab[2], n[0] * ab[1] - n[1] * ab[0]};
+      const Vec acxn{ac[1] * n[2] - ac[2] * n[1], ac[2] * n[0] - ac[0] * n[2], ac[0] * n[1] - ac[1] * n[0]};
+      const Vec o{(ac2 * nxab[0] + ab2 * acxn[0]) / (2 * n2), (ac2 * nxab[1] + ab2 * acxn[1]) / (2 * n2),
+                  (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
+      const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
       VertexId best = kNone;
       double best_value = 0;
       buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) {
         if (mark[q]) return;
-        const Point3& p = points[q];
-        const double value = n[0] * (p.x - a.x) + n[1] * (p.y - a.y) + n[2] * (p.z - a.z);
-        if (best == kNone || value > best_value) best = q, best_value = value;
+        const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
+        const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+        const double value = height <= margin ? -std::numeric_limits<double>::infinity()
+                                              : (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - r2) / height;
+        if (best == kNone || value < best_value) best = q, best_value = value;
       });
       if (best != kNone) note_missing(best);
+      else certified.insert(key);
     };
     out.owned.assign(local.size(), 0);
     for (VertexId q = 0; q < local.size(); ++q) out.owned[q] = mark[local[q]] == 2;
@@ -191,9 +268,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           for (CellId c : dt.tri_c[u]) certify(c);
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
-    h *= 2;
-    halo = tile.grown(h);
-    add_halo_box();
+    // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may
+    // give up a point at a time; after kPatientRounds the halo box doubles each round too, so
+    // the fast test certifies everything within log rounds.
+    if (out.rounds >= kPatientRounds) {
+      h *= 2;
+      halo = tile.grown(h);
+      add_halo_box();
+    }
   }
   out.global = std::move(local);
   return out;

@@ -1,6 +1,7 @@
 // include/ishape/tiles/point_buckets.h
 #pragma once
 #include <array>
+#include <memory>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -36,15 +37,23 @@ Box3 bounding_box(std::span<const Point3> points);
 class PointBuckets {
  public:
   PointBuckets(std::span<const Point3> points, double per_bucket = 16);
+  ~PointBuckets();
+  PointBuckets(const PointBuckets&) = delete;
+  PointBuckets& operator=(const PointBuckets&) = delete;
 
   const Box3& box() const { return box_; }
   // Calls f(id) for every point whose distance to `center` may be at most `radius`; stops when
   // f returns true (if it returns bool).
   template <class F>
   void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
-  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin.
+  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin; stops when f
+  // returns true (if it returns bool).
   template <class F>
   void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f) const;
+  // The k points nearest to `center` (a k-d tree, nanoflann), nearest first, into ids and
+  // squared distances; returns how many (fewer than k only when there are fewer points).
+  // Thread-safe: tiles ask it concurrently.
+  std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
   // Calls f(id) for every point inside `b` (closed).
   template <class F>
   void for_each_in(const Box3& b, F&& f) const;
@@ -63,6 +72,8 @@ class PointBuckets {
   std::vector<VertexId> ids_;
   std::vector<Box3> tight_;            // per bucket (empty buckets: lo > hi)
   std::vector<Box3> block_tight_;      // per block of 4x4x4 buckets
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
 };
 
 template <class F>
@@ -105,7 +116,13 @@ void PointBuckets::for_each_beyond(const std::array<double, 3>& a, const std::ar
               if (begin_[q] == begin_[q + 1] || max_plane_value(tight_[q], a, n) < -margin) continue;
               for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
                 const Point3& p = points_[ids_[s]];
-                if (n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]) >= -margin) f(ids_[s]);
+                if (n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]) >= -margin) {
+                  if constexpr (std::is_same_v<decltype(f(ids_[s])), bool>) {
+                    if (f(ids_[s])) return;
+                  } else {
+                    f(ids_[s]);
+                  }
+                }
               }
             }
       }

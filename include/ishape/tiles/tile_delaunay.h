@@ -19,8 +19,10 @@ namespace ishape {
 // tests are conservative (margins cover the floating-point error of the circumcentre and the
 // plane), so a point on the sphere or the plane is fetched too, and CGAL's symbolic perturbation
 // then decides the same way as in the global triangulation. While a needed cell is not
-// certified, the halo doubles (and one violating point per such cell is fetched) and the
-// triangulation is rebuilt; nearly flat cells get their sphere from exact constructions.
+// certified, one violating point per such cell is fetched (the deepest one in its sphere, found
+// with a k-d tree and CGAL's exact in-sphere test; for a hull facet, the point the global
+// triangulation joins to it) and the tile is triangulated again; a certified cell is final and
+// is not tested again. The halo box stays as first estimated. See docs/tiles.md.
 struct TileDelaunay {
   std::vector<VertexId> global;     // local vertex -> global id, ascending (so local order = global order)
   std::vector<std::uint8_t> owned;  // per local vertex
