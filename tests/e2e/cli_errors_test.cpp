@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ishape/synth/curves2d.h"
 #include "test_paths.h"
 
 namespace ishape {
@@ -198,12 +199,8 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
 
 TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   std::string pts;
-  std::uint64_t s = 3;
-  auto u = [&] {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
-  for (int i = 0; i < 1500; ++i) pts += std::to_string(u()) + " " + std::to_string(u()) + " " + std::to_string(u()) + "\n";
+  std::uint64_t seed = 3;
+  for (int i = 0; i < 1500 * 3; ++i) pts += std::to_string(synth::uniform01(seed)) + (i % 3 == 2 ? "\n" : " ");
   const std::string in = file("work_dir_input.xyz", pts), work = dir() + "/work", one = dir() + "/wd_one.ply";
   auto slurp = [](const std::string& p) {
     std::ifstream f(p, std::ios::binary);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "ishape/core/canonical_points.h"
+#include "ishape/synth/curves2d.h"
 #include "ishape/tiles/tiled_bc0.h"
 #include "test_paths.h"
 
@@ -102,12 +103,9 @@ TEST(TileStore, CannotCreateTheWorkDirectory) {
 
 TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
   std::vector<Point3> raw;
-  std::uint64_t s = 5;
-  auto u = [&] {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
-  for (int i = 0; i < 3000; ++i) raw.push_back({u(), u(), u()});
+  std::uint64_t seed = 5;
+  for (int i = 0; i < 3000; ++i)
+    raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
   const std::vector<Point3> points = canonicalize(std::move(raw), 3).points;
   TilingOptions memory;
   memory.tile_size = 0.34;  // 27 tiles

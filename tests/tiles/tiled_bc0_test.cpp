@@ -11,6 +11,7 @@
 #include "ishape/core/canonical_points.h"
 #include "ishape/io/read_mesh.h"
 #include "ishape/synth/curves2d.h"
+#include "ishape/synth/surface_sample.h"
 #include "ishape/synth/vertex_variants.h"
 #include "ishape/tiles/tile_delaunay.h"
 #include "test_paths.h"
@@ -144,4 +145,18 @@ TEST(TiledBc0, SharedMeshesAndTheirSubsetsEqualOneTile) {
   }
 }
 
+}  // namespace ishape
+
+namespace ishape {
+TEST(TiledBc0, DenseAndNonUniformSurfaceSamplesEqualOneTile) {
+  // The cases where halos matter most: points on a surface, whose stars span the solid.
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data not found";
+  const MeshData elephant = read_mesh_file(dir + "/3d/elephant.off", true);
+  expect_tiles_exact(canonical(synth::sample_surface(elephant, 200000, 1, 0, 1)), "200k elephant samples",
+                     {1e18, 8000});
+  const MeshData knot = read_mesh_file(dir + "/3d/knot.off", true);
+  expect_tiles_exact(canonical(synth::sample_surface(knot, 30000, 20, 0, 3)), "30k knot samples, non-uniform 20",
+                     {1e18, 3000, 500});
+}
 }  // namespace ishape
