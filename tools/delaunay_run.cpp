@@ -94,11 +94,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
       options.notice = [](const std::string& line) { std::fprintf(stderr, "ishape: warning: %s\n", line.c_str()); };
   }
   TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points.points, options); });
-  std::vector<std::uint32_t> grid_tiles;
-  for (const Point3& p : points.points) grid_tiles.push_back(grid.tile_of(p));
-  std::sort(grid_tiles.begin(), grid_tiles.end());
-  grid_tiles.erase(std::unique(grid_tiles.begin(), grid_tiles.end()), grid_tiles.end());
-  if (store && !work->keep()) store->remove_files(grid_tiles);
+  if (store && !work->keep()) store->remove_files(tiled.grid_tiles);
   timer.start("stitch");
   run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
   std::vector<TriangleId> bc0;

@@ -140,8 +140,21 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     const bool halo_covers_all = halo.contains(global);
     std::vector<std::uint8_t> checked(dt.num_cells(), 0);
     missing.clear();
+    // Calls take(q) on the points nearest `center` within squared distance r2, nearest first,
+    // until it returns true, widening the k-d tree search (16, 64, 256 points). True when that
+    // settled it: take accepted a point, or every point within r2 was offered.
     std::vector<VertexId> near_ids;
     std::vector<double> near_d2;
+    auto nearest_first = [&](const Vec& center, double r2, auto&& take) {
+      for (std::size_t k = 16; k <= 256; k *= 4) {  // each widening offers all again (ties may reorder)
+        near_ids.resize(k), near_d2.resize(k);
+        const std::size_t found = buckets.nearest(center, k, near_ids.data(), near_d2.data());
+        for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
+          if (take(near_ids[i])) return true;
+        if (found < k || near_d2[found - 1] > r2) return true;
+      }
+      return false;
+    };
     auto note_missing = [&](VertexId v) {
       if (!mark[v]) mark[v] = 1, missing.push_back(v);
     };
@@ -174,17 +187,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           // exact test) is fetched: the deepest violator, the likeliest global neighbour. The
           // k-d tree search widens while the nearest points are held or outside yet within the
           // conservative radius; when the k-th nearest is beyond it, the cell is certified.
-          const double r2 = b.radius * b.radius;
-          for (std::size_t k = 16; k <= 256 && !settled; k *= 4) {
-            near_ids.resize(k), near_d2.resize(k);
-            const std::size_t found = buckets.nearest(b.center, k, near_ids.data(), near_d2.data());
-            for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
-              if (!mark[near_ids[i]] && violates(near_ids[i])) {
-                note_missing(near_ids[i]), fetched = true;
-                break;
-              }
-            settled = fetched || found < k || near_d2[found - 1] > r2;
-          }
+          settled = nearest_first(b.center, b.radius * b.radius, [&](VertexId q) {
+            if (mark[q] || !violates(q)) return false;
+            note_missing(q), fetched = true;
+            return true;
+          });
         }
         if (!settled) {
           // Still open: scan for one point not held in or on the sphere. For a sphere larger than
@@ -203,13 +210,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
             buckets.for_each_near(b.center, b.radius, take);
           } else {
             const Point3& a = dt.points[v[0]];
-            for (std::size_t k = 16; k <= 256 && found_one == kNone; k *= 4) {
-              near_ids.resize(k), near_d2.resize(k);
-              const std::size_t found = buckets.nearest({a.x, a.y, a.z}, k, near_ids.data(), near_d2.data());
-              for (std::size_t i = 0; i < found && !take(near_ids[i]); ++i) {
-              }
-              if (found < k) break;
-            }
+            nearest_first({a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take);
             if (found_one == kNone) {
               const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
               Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};

@@ -37,15 +37,12 @@ struct Writer {
     bytes.insert(bytes.end(), p, p + n * sizeof(T));
   }
 };
-struct Reader {
+struct Reader {  // over a payload whose size the header's counts were checked against
   const char* p;
-  const char* end;
   template <class T>
-  bool get(T* data, std::size_t n) {
-    if (std::size_t(end - p) < n * sizeof(T)) return false;
+  void get(T* data, std::size_t n) {
     std::memcpy(static_cast<void*>(data), p, n * sizeof(T));
     p += n * sizeof(T);
-    return true;
   }
 };
 }  // namespace
@@ -116,7 +113,7 @@ TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   std::FILE* f = std::fopen(file.c_str(), "rb");
   if (!f) return out;  // missing
   auto damaged = [&](const std::string& what) {
-    std::fclose(f);
+    if (f) std::fclose(f);
     out.status = Status::damaged;
     out.problem = file + ": " + what;
     return out;
@@ -140,21 +137,16 @@ TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   f = nullptr;
   std::vector<char> bytes(h.payload_bytes);
   const std::size_t n = ZSTD_decompress(bytes.data(), bytes.size(), packed.data(), packed.size());
-  auto fail = [&](const std::string& what) {
-    out.status = Status::damaged;
-    out.problem = file + ": " + what;
-    return out;
-  };
-  if (ZSTD_isError(n)) return fail(std::string("corrupted payload (zstd: ") + ZSTD_getErrorName(n) + ")");
-  if (n != bytes.size()) return fail("corrupted payload (wrong decompressed size)");
-  if (checksum64(bytes.data(), bytes.size()) != h.checksum) return fail("corrupted payload (checksum mismatch)");
+  if (ZSTD_isError(n)) return damaged(std::string("corrupted payload (zstd: ") + ZSTD_getErrorName(n) + ")");
+  if (n != bytes.size()) return damaged("corrupted payload (wrong decompressed size)");
+  if (checksum64(bytes.data(), bytes.size()) != h.checksum) return damaged("corrupted payload (checksum mismatch)");
   TileRecord& r = out.record;
   r.tile = tile;
   r.global.resize(h.vertices);
   r.owned.resize(h.vertices);
   r.cells.resize(h.cells);
   r.candidates.resize(h.candidates);
-  Reader in{bytes.data(), bytes.data() + bytes.size()};
+  Reader in{bytes.data()};
   in.get(r.global.data(), r.global.size());
   in.get(r.owned.data(), r.owned.size());
   in.get(r.cells.data(), r.cells.size());

@@ -126,6 +126,22 @@ void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, cons
 void unload(Tile& t) {
   if (!t.kept) t.td.dt = FlatDt3{};
 }
+
+// Takes a stored tile instead of computing it, if it holds exactly the tile's owned points.
+bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
+                 std::vector<std::pair<double, Triple>>& candidates) {
+  std::vector<VertexId> owned_ids;
+  for (std::size_t q = 0; q < rec.global.size(); ++q)
+    if (rec.owned[q]) owned_ids.push_back(rec.global[q]);
+  if (owned_ids != t.owned) return false;
+  t.td.global = std::move(rec.global);
+  t.td.owned = std::move(rec.owned);
+  t.td.rounds = rec.rounds;
+  t.td.initial_halo = rec.initial_halo;
+  t.td.dt = rebuild(points, t.td.global, std::move(rec.cells));
+  candidates = std::move(rec.candidates);
+  return true;
+}
 }  // namespace
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
@@ -143,6 +159,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     tiles[slot[g]].owned.push_back(v);  // ascending
   }
   r.tiles = tiles.size();
+  r.grid_tiles = grid_id;
+  std::sort(r.grid_tiles.begin(), r.grid_tiles.end());
 
   // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
   std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
@@ -155,26 +173,15 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       bool done = false;
       if (options.store && options.resume) {
         TileStore::ReadResult got = options.store->read(grid_id[i]);
-        TileRecord& rec = got.record;
-        if (got.status == TileStore::Status::ok) {
-          std::vector<VertexId> owned_ids;  // the file must hold exactly this tile's points
-          for (std::size_t q = 0; q < rec.global.size(); ++q)
-            if (rec.owned[q]) owned_ids.push_back(rec.global[q]);
-          if (owned_ids != t.owned) got.status = TileStore::Status::damaged, got.problem = options.store->path(grid_id[i]) + ": holds other points";
-        }
-        if (got.status == TileStore::Status::ok) {
-          t.td.global = std::move(rec.global);
-          t.td.owned = std::move(rec.owned);
-          t.td.rounds = rec.rounds;
-          t.td.initial_halo = rec.initial_halo;
-          t.td.dt = rebuild(points, t.td.global, std::move(rec.cells));
-          candidates[i] = std::move(rec.candidates);
+        if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points, candidates[i])) {
           ++resumed, done = true;
-        } else if (got.status == TileStore::Status::damaged) {
+        } else if (got.status != TileStore::Status::missing) {
           ++recomputed;
           if (options.notice) {
             const std::lock_guard<std::mutex> lock(progress_mutex);
-            options.notice(got.problem + "; recomputing the tile");
+            options.notice((got.status == TileStore::Status::ok ? options.store->path(grid_id[i]) + ": holds other points"
+                                                                : got.problem) +
+                           "; recomputing the tile");
           }
         }
       }

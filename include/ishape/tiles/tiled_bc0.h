@@ -59,6 +59,7 @@ struct TiledBc0 {
   std::vector<std::array<VertexId, 4>> cells;       // every Delaunay cell once (keep_cells), by owner
   TileGrid grid;
   std::size_t tiles = 0;                            // non-empty tiles
+  std::vector<std::uint32_t> grid_tiles;            // their grid indices, ascending
   std::size_t candidates = 0, spanning = 0;         // local Kruskal candidates, |S|
   int closure_rounds = 0;
   std::size_t messages = 0;                         // triangles sent between tiles
