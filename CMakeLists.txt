@@ -46,7 +46,8 @@ target_link_libraries(ishape_io PUBLIC ishape_core)
 # --- delaunay: the only module that includes CGAL's triangulations -------------------------------
 add_library(ishape_delaunay
   src/delaunay/flat_dt2.cpp
-  src/delaunay/flat_dt3.cpp)
+  src/delaunay/flat_dt3.cpp
+  src/delaunay/growing_dt3.cpp)
 target_link_libraries(ishape_delaunay PUBLIC ishape_core PRIVATE CGAL::CGAL CGAL::TBB_support)
 target_precompile_headers(ishape_delaunay PRIVATE src/delaunay/cgal_pch.h)
 

@@ -37,6 +37,37 @@ struct Cloud {  // nanoflann's dataset interface
   bool kdtree_get_bbox(B&) const { return false; }
 };
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, VertexId>;
+
+struct SubsetCloud {  // the same over a list of point ids
+  std::span<const Point3> points;
+  std::vector<VertexId> ids;
+  std::size_t kdtree_get_point_count() const { return ids.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t k) const {
+    const Point3& p = points[ids[i]];
+    return k == 0 ? p.x : k == 1 ? p.y : p.z;
+  }
+  template <class B>
+  bool kdtree_get_bbox(B&) const { return false; }
+};
+// nanoflann's result-set interface for "is there a point in this ball that the caller accepts?":
+// a fixed radius, and the search stops at the first accepted point.
+struct FirstAccepted {
+  double r2;
+  bool (*accept)(void*, VertexId);
+  void* f;
+  const std::vector<VertexId>* ids;  // tree index -> point id; null: the same
+  bool found = false;
+  std::size_t size() const { return found; }
+  bool full() const { return found; }
+  double worstDist() const { return r2; }
+  bool addPoint(double, VertexId i) {
+    found = accept(f, ids ? (*ids)[i] : i);
+    return !found;
+  }
+};
+
+using SubsetKdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud, 3, VertexId>;
 }  // namespace
 
 struct PointBuckets::Tree {
@@ -47,6 +78,40 @@ struct PointBuckets::Tree {
 };
 
 PointBuckets::~PointBuckets() = default;
+
+struct PointSubsetTree::Tree {
+  SubsetCloud cloud;
+  SubsetKdTree index;
+  Tree(std::span<const Point3> points, std::vector<VertexId> ids)
+      : cloud{points, std::move(ids)}, index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+};
+
+PointSubsetTree::PointSubsetTree(std::span<const Point3> points, std::vector<VertexId> ids)
+    : tree_(ids.empty() ? nullptr : std::make_unique<Tree>(points, std::move(ids))) {}
+PointSubsetTree::~PointSubsetTree() = default;
+std::size_t PointSubsetTree::size() const { return tree_ ? tree_->cloud.ids.size() : 0; }
+
+bool PointSubsetTree::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
+                                      void* f) const {
+  if (!tree_) return false;
+  FirstAccepted result{r2, accept, f, &tree_->cloud.ids};
+  tree_->index.findNeighbors(result, c.data(), nanoflann::SearchParams());
+  return result.found;
+}
+
+std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2) const {
+  if (!tree_) return 0;
+  const std::size_t found = tree_->index.knnSearch(c.data(), k, ids, d2);
+  for (std::size_t i = 0; i < found; ++i) ids[i] = tree_->cloud.ids[ids[i]];
+  return found;
+}
+
+bool PointBuckets::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
+                                   void* f) const {
+  FirstAccepted result{r2, accept, f, nullptr};
+  tree_->index.findNeighbors(result, c.data(), nanoflann::SearchParams());
+  return result.found;
+}
 
 std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2) const {
   return tree_->index.knnSearch(c.data(), k, ids, d2);

@@ -1,42 +1,21 @@
 // Certified local Delaunay of one tile: build, test the needed cells, fetch what may violate, repeat.
 #include "ishape/tiles/tile_delaunay.h"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
 
 #include "exact_sphere.h"
 #include "ishape/core/errors.h"
+#include "ishape/delaunay/growing_dt3.h"
 
 namespace ishape {
 
 namespace {
-struct OwnedCloud {  // nanoflann's dataset interface over the owned points
-  std::span<const Point3> points;
-  std::span<const VertexId> ids;
-  std::size_t kdtree_get_point_count() const { return ids.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t k) const {
-    const Point3& p = points[ids[i]];
-    return k == 0 ? p.x : k == 1 ? p.y : p.z;
-  }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-
 using Vec = std::array<double, 3>;
-using CellKey = std::array<VertexId, 4>;
-struct CellKeyHash {
-  std::size_t operator()(const CellKey& k) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (VertexId v : k) h = (h ^ v) * 0xbf58476d1ce4e5b9ull, h ^= h >> 31;
-    return std::size_t(h);
-  }
-};
 Vec sub(const Point3& a, const Point3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 double norm(const Vec& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -81,18 +60,14 @@ bool inside_halo(const Ball& b, const Box3& global, const Box3& halo) {
 double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile) {
   constexpr std::size_t k = 9;  // the point itself and 8 neighbours
   if (owned.size() < k) return tile.diagonal();
-  OwnedCloud cloud{points, owned};
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, OwnedCloud>, OwnedCloud, 3,
-                                                   std::size_t>;
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const PointSubsetTree tree(points, std::vector<VertexId>(owned.begin(), owned.end()));
   const std::size_t samples = std::min<std::size_t>(256, owned.size());
   std::vector<double> spacing;
   for (std::size_t s = 0; s < samples; ++s) {
     const Point3& p = points[owned[s * owned.size() / samples]];
-    const double q[3] = {p.x, p.y, p.z};
-    std::size_t idx[k];
+    VertexId idx[k];
     double d2[k];
-    const std::size_t found = tree.knnSearch(q, k, idx, d2);
+    const std::size_t found = tree.nearest({p.x, p.y, p.z}, k, idx, d2);
     spacing.push_back(std::sqrt(d2[found - 1]));
   }
   std::sort(spacing.begin(), spacing.end());
@@ -106,178 +81,209 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   const double scale = global.diagonal();
   double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, owned, tile);
   out.initial_halo = h;
-  // 0 = not local, 1 = halo, 2 = owned; global ids.
-  std::vector<std::uint8_t> mark(points.size(), 0);
-  std::vector<VertexId> local(owned.begin(), owned.end());
-  for (VertexId v : owned) mark[v] = 2;
-  Box3 halo = tile.grown(h);
+  constexpr int kPatientRounds = 16;
+  constexpr double kShellWidth = 4;  // in halo widths
+  // Per global id. A pending point was fetched this round and is inserted at the next: a cell
+  // whose sphere holds one is not final, but needs no other point, since that insertion
+  // destroys it (or, for a point on the sphere, it is tested again).
+  enum : std::uint8_t { kNotHeld, kHalo, kOwned, kPending };
+  std::vector<std::uint8_t> mark(points.size(), kNotHeld);
+  auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
+  std::vector<VertexId> local(owned.begin(), owned.end());  // every point held; the tail from `inserted` on is not in dt yet
+  for (VertexId v : owned) mark[v] = kOwned;
+  Box3 halo;
   auto add_halo_box = [&] {
     buckets.for_each_in(halo, [&](VertexId v) {
-      if (!mark[v]) mark[v] = 1, local.push_back(v);
+      if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v);
     });
   };
-  add_halo_box();
+  // The points a tile may still fetch lie outside the halo box; those in a shell around it are
+  // searched in their own k-d tree, so the nearest candidates are not the held points.
+  Box3 shell_box;
+  std::unique_ptr<PointSubsetTree> shell;
+  auto widen_halo = [&](double width) {
+    h = width;
+    halo = tile.grown(h);
+    add_halo_box();
+    shell_box = halo.grown(kShellWidth * h);
+    std::vector<VertexId> ids;
+    buckets.for_each_in(shell_box, [&](VertexId v) {
+      if (mark[v] == kNotHeld) ids.push_back(v);
+    });
+    shell = std::make_unique<PointSubsetTree>(points, std::move(ids));
+  };
+  widen_halo(h);
+  GrowingDt3 dt;
+  dt.insert(points, owned, /*needed=*/true);
+  std::size_t inserted = owned.size();
   std::vector<VertexId> missing;
-  constexpr int kPatientRounds = 16;
-  std::unordered_set<CellKey, CellKeyHash> certified;  // global vertex ids, sorted; kNone: infinite
+
+  // Calls take(q) on the points nearest `center` within squared distance r2, nearest first,
+  // until it returns true, widening the k-d tree search (16, 64, 256 points). True when that
+  // settled it: take accepted a point, or every point within r2 was offered.
+  std::vector<VertexId> near_ids;
+  std::vector<double> near_d2;
+  auto nearest_first = [&](const auto& index, const Vec& center, double r2, auto&& take) {
+    for (std::size_t k = 16; k <= 256; k *= 4) {  // each widening offers all again (ties may reorder)
+      near_ids.resize(k), near_d2.resize(k);
+      const std::size_t found = index.nearest(center, k, near_ids.data(), near_d2.data());
+      for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
+        if (take(near_ids[i])) return true;
+      if (found < k || near_d2[found - 1] > r2) return true;
+    }
+    return false;
+  };
+  auto note_missing = [&](VertexId v) {
+    if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v);
+  };
+  // Whether a needed cell is final: no point not held may lie in or on its sphere (finite) or
+  // beyond its plane (a hull facet). If one may, fetches one such point and returns false.
+  auto certify = [&](const GrowingDt3::OpenCell& cell) {
+    const auto& p = cell.p;
+    if (!cell.infinite) {
+      Ball b = circumball(p[0], p[1], p[2], p[3], scale);
+      if (inside_halo(b, global, halo)) return true;
+      if (std::isinf(b.radius)) {  // nearly flat: the sphere from exact constructions
+        const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+        b = Ball{sure.center, sure.radius};
+        if (inside_halo(b, global, halo)) return true;
+      }
+      auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
+      bool settled = false;
+      VertexId found_one = kNone;
+      auto take = [&](VertexId q) {
+        if (held(q) || !violates(q)) return false;
+        found_one = q;
+        return true;
+      };
+      if (b.radius <= scale) {
+        // The point nearest the centre that is not held and lies in or on the sphere (CGAL's
+        // exact test) is fetched: the deepest violator, the likeliest global neighbour. The
+        // k-d tree search widens while the nearest points are held or outside yet within the
+        // conservative radius; when the k-th nearest is beyond it, the cell is certified.
+        // Among the shell's points when the ball lies in the shell box.
+        // A range query first: most of these balls hold no point not held, and proving that
+        // visits only the part of the tree the ball meets (a nearest-point query must look
+        // beyond the sphere).
+        const double r2 = b.radius * b.radius;
+        auto open_candidate = [&](VertexId q) { return !held(q); };
+        if (inside_halo(b, global, shell_box)) {
+          settled = !shell->any_within(b.center, r2, open_candidate) || nearest_first(*shell, b.center, r2, take);
+        } else {
+          settled = !buckets.any_within(b.center, r2, open_candidate) || nearest_first(buckets, b.center, r2, take);
+        }
+      }
+      if (!settled) {
+        // Still open: scan for one point not held in or on the sphere. For a sphere larger than
+        // the model (a nearly flat cell on a planar part, whose far centre makes distances
+        // round away), first the points nearest the cell (its neighbours across the plane),
+        // then the half-space beyond the tangent plane at a vertex, which contains the ball
+        // (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0); its direction comes from
+        // the exact centre.
+        if (b.radius <= scale) {
+          buckets.for_each_near(b.center, b.radius, take);
+        } else {
+          const Point3& a = p[0];
+          const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+          Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
+          const double len = norm(u);
+          for (double& x : u) x /= len;
+          const double margin = 1e-9 * scale;
+          // The exact test is slow on such spheres: only for points beyond the plane and in
+          // the exact ball (with a slack far above the rounding of these distances).
+          const double r2_sure = sure.radius * sure.radius * (1 + 1e-12);
+          auto take_near = [&](VertexId q) {
+            const Point3& x = points[q];
+            const Vec d{x.x - sure.center[0], x.y - sure.center[1], x.z - sure.center[2]};
+            return u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
+                   d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && take(q);
+          };
+          nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near);
+          // The halo box's buckets hold only held points.
+          if (found_one == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, u, margin, take_near, &halo);
+        }
+      }
+      if (found_one == kNone) return true;
+      note_missing(found_one);  // unless it is pending already
+      return false;
+    }
+    // A hull facet, its normal pointing out of the hull.
+    const Point3& a = p[0];
+    const Vec ab = sub(p[1], a), ac = sub(p[2], a);
+    const Vec n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+    const double margin = 1e-12 * norm(ab) * norm(ac) * scale + 1e-300;
+    // One point per facet: the one the global triangulation would join to it, i.e. whose
+    // sphere through the facet has its centre least far along the outward normal (points on
+    // the plane first); the new cell's own sphere is tested in the next round.
+    const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2], ac2 = ac[0] * ac[0] + ac[1] * ac[1] + ac[2] * ac[2];
+    const Vec nxab{n[1] * ab[2] - n[2] * ab[1], n[2] * ab[0] - n[0] * ab[2], n[0] * ab[1] - n[1] * ab[0]};
+    const Vec acxn{ac[1] * n[2] - ac[2] * n[1], ac[2] * n[0] - ac[0] * n[2], ac[0] * n[1] - ac[1] * n[0]};
+    const Vec o{(ac2 * nxab[0] + ab2 * acxn[0]) / (2 * n2), (ac2 * nxab[1] + ab2 * acxn[1]) / (2 * n2),
+                (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
+    const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
+    VertexId best = kNone;
+    double best_value = 0;
+    auto consider = [&](VertexId q) {  // returns |q − centre|²
+      const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
+      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+      if (held(q) || height < -margin) return d2;
+      const double value = height <= margin ? -std::numeric_limits<double>::infinity() : (d2 - r2) / height;
+      if (best == kNone || value < best_value) best = q, best_value = value;
+      return d2;
+    };
+    // The shell's points nearest the facet's circumcentre, until no farther one can win: a
+    // point at distance ρ > r from it has value ≥ (ρ² − r²)/(|n|ρ), which exceeds the best
+    // value once ρ passes the root of ρ² − value·|n|·ρ − r² = 0 (the best of the shell's 256
+    // nearest otherwise: a sure violator, if not the deepest). Only when none lies beyond the
+    // plane, every point (which certifies the facet when there is none).
+    const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
+    const double nn = std::sqrt(n2);
+    nearest_first(*shell, centre, std::numeric_limits<double>::infinity(), [&](VertexId q) {
+      const double rho = std::sqrt(consider(q));
+      if (best == kNone || rho <= std::sqrt(r2)) return false;
+      const double v = best_value * nn;
+      return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
+    });
+    if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
+    if (best == kNone) return true;
+    note_missing(best);  // unless it is pending already
+    return false;
+  };
+
   for (;;) {
     ++out.rounds;
     if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
-    std::sort(local.begin(), local.end());
-    std::vector<Point3> p(local.size());
-    for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]];
-    try {
-      out.dt = delaunay_3d(p);
-    } catch (const InputError&) {
-      if (local.size() == points.size()) throw;  // the whole set is degenerate
-      h = std::max(2 * h, scale * 1e-3);  // too few or coplanar points here: a wider halo
-      halo = tile.grown(h);
-      add_halo_box();
+    dt.insert(points, std::span(local).subspan(inserted), /*needed=*/false);
+    inserted = local.size();
+    if (dt.dimension() < 3) {
+      if (local.size() == points.size()) {  // the whole set is degenerate: delaunay_3d says how
+        std::vector<Point3> p(points.begin(), points.end());
+        std::sort(p.begin(), p.end(), [](const Point3& x, const Point3& y) { return lex_less(x, y); });
+        delaunay_3d(p);
+        throw std::logic_error("certified_tile_delaunay: a degenerate point set was triangulated");
+      }
+      widen_halo(std::max(2 * h, scale * 1e-3));  // too few or coplanar points here: a wider halo
       continue;
     }
-    const FlatDt3& dt = out.dt;
-    const VertexId inf = dt.infinite_vertex();
-    const bool halo_covers_all = halo.contains(global);
-    std::vector<std::uint8_t> checked(dt.num_cells(), 0);
     missing.clear();
-    // Calls take(q) on the points nearest `center` within squared distance r2, nearest first,
-    // until it returns true, widening the k-d tree search (16, 64, 256 points). True when that
-    // settled it: take accepted a point, or every point within r2 was offered.
-    std::vector<VertexId> near_ids;
-    std::vector<double> near_d2;
-    auto nearest_first = [&](const Vec& center, double r2, auto&& take) {
-      for (std::size_t k = 16; k <= 256; k *= 4) {  // each widening offers all again (ties may reorder)
-        near_ids.resize(k), near_d2.resize(k);
-        const std::size_t found = buckets.nearest(center, k, near_ids.data(), near_d2.data());
-        for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
-          if (take(near_ids[i])) return true;
-        if (found < k || near_d2[found - 1] > r2) return true;
-      }
-      return false;
-    };
-    auto note_missing = [&](VertexId v) {
-      if (!mark[v]) mark[v] = 1, missing.push_back(v);
-    };
-    static constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-    auto certify = [&](CellId c) {
-      if (checked[c]) return;
-      checked[c] = 1;
-      if (halo_covers_all) return;
-      const auto& v = dt.cell_v[c];
-      // A certified cell is final (no point not held lies in or on its sphere or beyond its
-      // plane, so no later fetch removes it): test each once, across rounds.
-      CellKey key;
-      for (int k = 0; k < 4; ++k) key[k] = v[k] == inf ? kNone : local[v[k]];
-      std::sort(key.begin(), key.end());
-      if (certified.count(key)) return;
-      if (!dt.is_infinite(c)) {
-        Ball b = circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], scale);
-        if (inside_halo(b, global, halo)) return (void)certified.insert(key);
-        if (std::isinf(b.radius)) {  // nearly flat: the sphere from exact constructions
-          const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
-          b = Ball{sure.center, sure.radius};
-          if (inside_halo(b, global, halo)) return (void)certified.insert(key);
-        }
-        auto violates = [&](VertexId q) {
-          return detail::in_or_on_sphere(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]], points[q]);
-        };
-        bool fetched = false, settled = false;
-        if (b.radius <= scale) {
-          // The point nearest the centre that is not held and lies in or on the sphere (CGAL's
-          // exact test) is fetched: the deepest violator, the likeliest global neighbour. The
-          // k-d tree search widens while the nearest points are held or outside yet within the
-          // conservative radius; when the k-th nearest is beyond it, the cell is certified.
-          settled = nearest_first(b.center, b.radius * b.radius, [&](VertexId q) {
-            if (mark[q] || !violates(q)) return false;
-            note_missing(q), fetched = true;
-            return true;
-          });
-        }
-        if (!settled) {
-          // Still open: scan for one point not held in or on the sphere. For a sphere larger than
-          // the model (a nearly flat cell on a planar part, whose far centre makes distances
-          // round away), first the points nearest the cell (its neighbours across the plane),
-          // then the half-space beyond the tangent plane at a vertex, which contains the ball
-          // (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0); its direction comes from
-          // the exact centre.
-          VertexId found_one = kNone;
-          auto take = [&](VertexId q) {
-            if (mark[q] || !violates(q)) return false;
-            found_one = q;
-            return true;
-          };
-          if (b.radius <= scale) {
-            buckets.for_each_near(b.center, b.radius, take);
-          } else {
-            const Point3& a = dt.points[v[0]];
-            nearest_first({a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take);
-            if (found_one == kNone) {
-              const auto sure = detail::sure_circumball(dt.points[v[0]], dt.points[v[1]], dt.points[v[2]], dt.points[v[3]]);
-              Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
-              const double len = norm(u);
-              for (double& x : u) x /= len;
-              buckets.for_each_beyond({a.x, a.y, a.z}, u, 1e-9 * scale, take);
-            }
-          }
-          if (found_one != kNone) note_missing(found_one), fetched = true;
-        }
-        if (!fetched) certified.insert(key);
-        return;
-      }
-      // A hull facet: seen from the finite cell behind it, oriented away from that cell.
-      int i = 0;
-      while (v[i] != inf) ++i;
-      const CellId f = dt.cell_n[c][i];
-      int j = 0;
-      while (dt.cell_n[f][j] != c) ++j;
-      const auto& fv = dt.cell_v[f];
-      const Point3& a = dt.points[fv[kOutward[j][0]]];
-      const Vec ab = sub(dt.points[fv[kOutward[j][1]]], a), ac = sub(dt.points[fv[kOutward[j][2]]], a);
-      const Vec n{ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
-      const double margin = 1e-12 * norm(ab) * norm(ac) * scale + 1e-300;
-      // One point per facet: the one the global triangulation would join to it, i.e. whose
-      // sphere through the facet has its centre least far along the outward normal (points on
-      // the plane first); the new cell's own sphere is tested in the next round.
-      const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-      const double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2], ac2 = ac[0] * ac[0] + ac[1] * ac[1] + ac[2] * ac[2];
-      const Vec nxab{n[1] * ab[2] - n[2] * ab[1], n[2] * ab[0] - n[0] * ab[2], n[0] * ab[1] - n[1] * ab[0]};
-      const Vec acxn{ac[1] * n[2] - ac[2] * n[1], ac[2] * n[0] - ac[0] * n[2], ac[0] * n[1] - ac[1] * n[0]};
-      const Vec o{(ac2 * nxab[0] + ab2 * acxn[0]) / (2 * n2), (ac2 * nxab[1] + ab2 * acxn[1]) / (2 * n2),
-                  (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
-      const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
-      VertexId best = kNone;
-      double best_value = 0;
-      buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) {
-        if (mark[q]) return;
-        const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
-        const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-        const double value = height <= margin ? -std::numeric_limits<double>::infinity()
-                                              : (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - r2) / height;
-        if (best == kNone || value < best_value) best = q, best_value = value;
-      });
-      if (best != kNone) note_missing(best);
-      else certified.insert(key);
-    };
-    out.owned.assign(local.size(), 0);
-    for (VertexId q = 0; q < local.size(); ++q) out.owned[q] = mark[local[q]] == 2;
-    for (VertexId q = 0; q < local.size(); ++q)
-      if (out.owned[q])
-        for (CellId c : dt.cells_around(q)) certify(c);
-    for (TriangleId t = 0; t < dt.num_triangles(); ++t)
-      if (out.owned[dt.tri_v[t][0]])
-        for (TriangleId u : dt.triangles_around(dt.tri_e[t][2]))
-          for (CellId c : dt.tri_c[u]) certify(c);
+    if (!halo.contains(global))
+      for (const GrowingDt3::OpenCell& cell : dt.open_cells())
+        if (certify(cell)) dt.mark_final(cell);  // final: no later fetch can remove it
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
+    for (VertexId v : missing) mark[v] = kHalo;
     // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may
     // give up a point at a time; after kPatientRounds the halo box doubles each round too, so
     // the fast test certifies everything within log rounds.
-    if (out.rounds >= kPatientRounds) {
-      h *= 2;
-      halo = tile.grown(h);
-      add_halo_box();
-    }
+    if (out.rounds >= kPatientRounds) widen_halo(2 * h);
   }
+  std::sort(local.begin(), local.end());
+  std::vector<Point3> p(local.size());
+  out.owned.assign(local.size(), 0);
+  for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]], out.owned[i] = mark[local[i]] == kOwned;
+  out.dt = flat_dt3_from_cells(std::move(p), dt.cells(local));
   out.global = std::move(local);
   return out;
 }

@@ -46,19 +46,29 @@ class PointBuckets {
   // f returns true (if it returns bool).
   template <class F>
   void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
-  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin; stops when f
-  // returns true (if it returns bool).
+  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin, except points
+  // of buckets that lie inside `skip` (when given); stops when f returns true (if it returns bool).
   template <class F>
-  void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f) const;
+  void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f,
+                       const Box3* skip = nullptr) const;
   // The k points nearest to `center` (a k-d tree, nanoflann), nearest first, into ids and
   // squared distances; returns how many (fewer than k only when there are fewer points).
   // Thread-safe: tiles ask it concurrently.
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
+  // Whether accept(id) holds for some point at squared distance below r2 from `center` (the same
+  // k-d tree, visiting only the part of it the ball meets; stops at the first such point).
+  template <class F>
+  bool any_within(const std::array<double, 3>& center, double r2, F&& accept) const {
+    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept);
+  }
   // Calls f(id) for every point inside `b` (closed).
   template <class F>
   void for_each_in(const Box3& b, F&& f) const;
 
  private:
+  template <class F>
+  static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
+  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f) const;
   static double box_distance2(const Box3& b, const std::array<double, 3>& c);
   static double max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
   std::array<int, 3> cell_of(const std::array<double, 3>& p) const;
@@ -72,6 +82,30 @@ class PointBuckets {
   std::vector<VertexId> ids_;
   std::vector<Box3> tight_;            // per bucket (empty buckets: lo > hi)
   std::vector<Box3> block_tight_;      // per block of 4x4x4 buckets
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
+// A k-d tree (nanoflann) over some of the points, for nearest-point queries among them alone:
+// a tile asks it for the points it does not hold yet.
+class PointSubsetTree {
+ public:
+  PointSubsetTree(std::span<const Point3> points, std::vector<VertexId> ids);
+  ~PointSubsetTree();
+  PointSubsetTree(const PointSubsetTree&) = delete;
+  PointSubsetTree& operator=(const PointSubsetTree&) = delete;
+  std::size_t size() const;
+  // As PointBuckets::nearest, among the subset (ids are the points' own ids).
+  std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
+  template <class F>
+  bool any_within(const std::array<double, 3>& center, double r2, F&& accept) const {
+    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept);
+  }
+
+ private:
+  template <class F>
+  static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
+  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f) const;
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
@@ -103,17 +137,19 @@ void PointBuckets::for_each_near(const std::array<double, 3>& c, double radius, 
 
 template <class F>
 void PointBuckets::for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin,
-                                   F&& f) const {
+                                   F&& f, const Box3* skip) const {
   for (int bi = 0; bi < block_dims_[0]; ++bi)
     for (int bj = 0; bj < block_dims_[1]; ++bj)
       for (int bk = 0; bk < block_dims_[2]; ++bk) {
         const Box3& blk = block_tight_[(std::size_t(bi) * block_dims_[1] + bj) * block_dims_[2] + bk];
-        if (blk.lo[0] > blk.hi[0] || max_plane_value(blk, a, n) < -margin) continue;
+        if (blk.lo[0] > blk.hi[0] || max_plane_value(blk, a, n) < -margin || (skip && skip->contains(blk))) continue;
         for (int i = bi * 4; i < std::min(dims_[0], bi * 4 + 4); ++i)
           for (int j = bj * 4; j < std::min(dims_[1], bj * 4 + 4); ++j)
             for (int k = bk * 4; k < std::min(dims_[2], bk * 4 + 4); ++k) {
               const std::size_t q = bucket_index(i, j, k);
-              if (begin_[q] == begin_[q + 1] || max_plane_value(tight_[q], a, n) < -margin) continue;
+              if (begin_[q] == begin_[q + 1] || max_plane_value(tight_[q], a, n) < -margin ||
+                  (skip && skip->contains(tight_[q])))
+                continue;
               for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
                 const Point3& p = points_[ids_[s]];
                 if (n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]) >= -margin) {

@@ -20,14 +20,17 @@ namespace ishape {
 // plane), so a point on the sphere or the plane is fetched too, and CGAL's symbolic perturbation
 // then decides the same way as in the global triangulation. While a needed cell is not
 // certified, one violating point per such cell is fetched (the deepest one in its sphere, found
-// with a k-d tree and CGAL's exact in-sphere test; for a hull facet, the point the global
-// triangulation joins to it) and the tile is triangulated again; a certified cell is final and
-// is not tested again. The halo box stays as first estimated. See docs/tiles.md.
+// with CGAL's exact in-sphere test in a k-d tree over the not-held points of a shell around the
+// halo box, or over all points for larger spheres; for a hull facet, the point the global
+// triangulation joins to it), unless a point fetched this round already violates it, and the
+// fetched points are inserted into the tile's triangulation, which lives across the rounds
+// (GrowingDt3). A certified cell is final and is not tested again, nor is an owned point whose
+// needed cells are all final. The halo box stays as first estimated. See docs/tiles.md.
 struct TileDelaunay {
   std::vector<VertexId> global;     // local vertex -> global id, ascending (so local order = global order)
   std::vector<std::uint8_t> owned;  // per local vertex
   FlatDt3 dt;                       // local ids; dt.points are the points of `global`
-  int rounds = 0;                   // triangulations built until every needed cell was certified
+  int rounds = 0;                   // insertion rounds until every needed cell was certified
   double initial_halo = 0;          // the halo width the first round used
 };
 

@@ -1,0 +1,56 @@
+// include/ishape/delaunay/growing_dt3.h
+#pragma once
+#include <array>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "ishape/core/types.h"
+
+namespace ishape {
+
+// A 3D Delaunay triangulation that grows by insertion, for the tiles' halo rounds: each round
+// inserts the points it fetched instead of triangulating the tile again (CGAL underneath, behind a
+// pimpl so the tiles compile without CGAL). Vertices carry their global ids; some are "needed"
+// (a tile's owned points). A cell may be marked final; the mark lives as long as the cell, and
+// an insertion only ever destroys cells whose sphere holds the new point, so a final cell (no
+// point still to come lies in or on its sphere) is never destroyed.
+class GrowingDt3 {
+ public:
+  // A needed cell that is not final yet: one around a needed vertex, or around the far edge of a
+  // triangle whose smallest vertex is needed (so the star of that edge is known).
+  struct OpenCell {
+    std::array<VertexId, 4> key;  // its vertices' global ids ascending; kNone (the infinite vertex) last
+    bool infinite;
+    // Finite: its four points, positively oriented. Infinite: p[0..2] its hull facet, ordered
+    // counter-clockwise seen from outside the hull (the normal (p1-p0)x(p2-p0) points out).
+    std::array<Point3, 4> p;
+    void* handle;  // valid until the next insert
+  };
+
+  GrowingDt3();
+  ~GrowingDt3();
+  GrowingDt3(const GrowingDt3&) = delete;
+  GrowingDt3& operator=(const GrowingDt3&) = delete;
+
+  // Inserts points[ids[i]] (distinct, not yet inserted) with global id ids[i].
+  void insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed);
+  int dimension() const;  // -1 when empty, 3 once four points span space
+  std::size_t num_vertices() const;
+
+  // The open needed cells, each once, ordered by key. Requires dimension 3. A needed vertex
+  // whose needed cells are all final is not visited again (its star can no longer change).
+  std::vector<OpenCell> open_cells();
+  void mark_final(const OpenCell& cell);
+
+  // Every cell (infinite ones included), each vertex as the rank of its global id in
+  // `sorted_ids` (which holds exactly the inserted ids, ascending); the infinite vertex is
+  // sorted_ids.size(). Finite cells positively oriented, as flat_dt3_from_cells expects.
+  std::vector<std::array<VertexId, 4>> cells(std::span<const VertexId> sorted_ids) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ishape
