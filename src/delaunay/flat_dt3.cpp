@@ -295,6 +295,18 @@ FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<V
   return out;
 }
 
+FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells,
+                            std::vector<std::array<CellId, 4>> neighbours) {
+  if (neighbours.size() != cells.size()) throw std::logic_error("flat_dt3_from_cells: one neighbour row per cell");
+  FlatDt3 out;
+  out.points = std::move(points);
+  out.cell_v = std::move(cells);
+  out.cell_n = std::move(neighbours);
+  sort_cells_canonically(out);
+  build_incidences(out);
+  return out;
+}
+
 FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
   if (points.size() < 4)
     throw InputError("only " + std::to_string(points.size()) + " point(s); at least 4 are needed in 3D");

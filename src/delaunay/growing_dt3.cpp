@@ -127,20 +127,30 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
 
 void GrowingDt3::mark_final(const OpenCell& cell) { static_cast<Dt::Cell*>(cell.handle)->info().final = true; }
 
-std::vector<std::array<VertexId, 4>> GrowingDt3::cells(std::span<const VertexId> sorted_ids) const {
-  const Dt& dt = impl_->dt;
-  if (sorted_ids.size() != dt.number_of_vertices())
-    throw std::logic_error("GrowingDt3::cells: the ids are not those inserted");
+FlatDt3 GrowingDt3::flatten(std::span<const VertexId> sorted_ids, std::vector<Point3> points) {
+  Dt& dt = impl_->dt;
+  if (sorted_ids.size() != dt.number_of_vertices() || points.size() != sorted_ids.size())
+    throw std::logic_error("GrowingDt3::flatten: the ids are not those inserted");
   const VertexId inf = VertexId(sorted_ids.size());
   auto local = [&](Dt::Vertex_handle v) {
     if (dt.is_infinite(v)) return inf;
     return VertexId(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v->info().id) - sorted_ids.begin());
   };
-  std::vector<std::array<VertexId, 4>> out;
-  out.reserve(dt.number_of_cells());
+  // Cell ids in CGAL's order, kept in the cells' stamps for the moment (reset below, and pass
+  // numbers start at 1, so a later open_cells() is not misled).
+  std::vector<std::array<VertexId, 4>> cells;
+  std::vector<std::array<CellId, 4>> neighbours;
+  cells.reserve(dt.number_of_cells());
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    c->info().stamp = std::uint32_t(cells.size());
+    cells.push_back({local(c->vertex(0)), local(c->vertex(1)), local(c->vertex(2)), local(c->vertex(3))});
+  }
+  neighbours.reserve(cells.size());
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
-    out.push_back({local(c->vertex(0)), local(c->vertex(1)), local(c->vertex(2)), local(c->vertex(3))});
-  return out;
+    neighbours.push_back({c->neighbor(0)->info().stamp, c->neighbor(1)->info().stamp, c->neighbor(2)->info().stamp,
+                          c->neighbor(3)->info().stamp});
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info().stamp = 0;
+  return flat_dt3_from_cells(std::move(points), std::move(cells), std::move(neighbours));
 }
 
 }  // namespace ishape

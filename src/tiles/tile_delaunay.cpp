@@ -82,7 +82,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, owned, tile);
   out.initial_halo = h;
   constexpr int kPatientRounds = 16;
-  constexpr double kShellWidth = 4;  // in halo widths
+  constexpr double kShellWidth = 8;  // in halo widths
   // Per global id. A pending point was fetched this round and is inserted at the next: a cell
   // whose sphere holds one is not final, but needs no other point, since that insertion
   // destroys it (or, for a point on the sphere, it is tested again).
@@ -123,8 +123,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // settled it: take accepted a point, or every point within r2 was offered.
   std::vector<VertexId> near_ids;
   std::vector<double> near_d2;
-  auto nearest_first = [&](const auto& index, const Vec& center, double r2, auto&& take) {
-    for (std::size_t k = 16; k <= 256; k *= 4) {  // each widening offers all again (ties may reorder)
+  auto nearest_first = [&](const auto& index, const Vec& center, double r2, auto&& take, std::size_t widest = 256) {
+    for (std::size_t k = 16; k <= widest; k *= 4) {  // each widening offers all again (ties may reorder)
       near_ids.resize(k), near_d2.resize(k);
       const std::size_t found = index.nearest(center, k, near_ids.data(), near_d2.data());
       for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
@@ -198,7 +198,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
             return u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
                    d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && take(q);
           };
-          nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near);
+          nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near, 16);
           // The halo box's buckets hold only held points.
           if (found_one == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, u, margin, take_near, &halo);
         }
@@ -235,7 +235,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     };
     // The shell's points nearest the facet's circumcentre, until no farther one can win: a
     // point at distance ρ > r from it has value ≥ (ρ² − r²)/(|n|ρ), which exceeds the best
-    // value once ρ passes the root of ρ² − value·|n|·ρ − r² = 0 (the best of the shell's 256
+    // value once ρ passes the root of ρ² − value·|n|·ρ − r² = 0 (the best of the shell's 64
     // nearest otherwise: a sure violator, if not the deepest). Only when none lies beyond the
     // plane, every point (which certifies the facet when there is none).
     const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
@@ -245,7 +245,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       if (best == kNone || rho <= std::sqrt(r2)) return false;
       const double v = best_value * nn;
       return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
-    });
+    }, 64);
     if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
     if (best == kNone) return true;
     note_missing(best);  // unless it is pending already
@@ -283,7 +283,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   std::vector<Point3> p(local.size());
   out.owned.assign(local.size(), 0);
   for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]], out.owned[i] = mark[local[i]] == kOwned;
-  out.dt = flat_dt3_from_cells(std::move(p), dt.cells(local));
+  out.dt = dt.flatten(local, std::move(p));
   out.global = std::move(local);
   return out;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ishape/core/types.h"
+#include "ishape/delaunay/flat_dt3.h"
 
 namespace ishape {
 
@@ -43,10 +44,9 @@ class GrowingDt3 {
   std::vector<OpenCell> open_cells();
   void mark_final(const OpenCell& cell);
 
-  // Every cell (infinite ones included), each vertex as the rank of its global id in
-  // `sorted_ids` (which holds exactly the inserted ids, ascending); the infinite vertex is
-  // sorted_ids.size(). Finite cells positively oriented, as flat_dt3_from_cells expects.
-  std::vector<std::array<VertexId, 4>> cells(std::span<const VertexId> sorted_ids) const;
+  // The triangulation as flat arrays: vertex i is the point of sorted_ids[i] (which holds exactly
+  // the inserted ids, ascending), so `points` are those points in that order.
+  FlatDt3 flatten(std::span<const VertexId> sorted_ids, std::vector<Point3> points);
 
  private:
   struct Impl;
