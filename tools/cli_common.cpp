@@ -19,7 +19,8 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
       ->check(CLI::Range(1, 1024));
   app.add_option("--tile-size", opts.tile_size,
                  "3D: split the points into cubes of this side (input units), triangulate each "
-                 "with a certified halo and stitch BC0 exactly (same result); 0 (default): one tile")
+                 "with a certified halo and stitch BC0 exactly (same result); 0: one tile; default: one "
+                 "tile, or with --memory-limit the largest side whose tiles fit in it")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--work-dir", opts.work_dir,
                  "tiled runs: keep the tile files here (zstd, checked on reading) instead of a "

@@ -23,7 +23,7 @@ struct CommonOptions {
   bool quiet = false;
   bool progress = false;  // stage lines on stderr; on by default when stderr is a terminal
   int threads = 0;        // 0: all cores
-  double tile_size = 0;   // 3D: side of the tiles' cubes, in input units; 0: one tile (in core)
+  double tile_size = -1;  // 3D: side of the tiles' cubes, in input units; 0: one tile (in core); < 0: not given
   // The tile store (tiled runs): files in work_dir (default: a temporary directory), removed at
   // the end unless keep_work_dir; resume reuses a previous run's intact files.
   std::string work_dir;

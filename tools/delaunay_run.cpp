@@ -52,7 +52,25 @@ class WorkDir {
 DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
                          const std::string& input, StageTimer& timer) {
   DelaunayRun run;
-  if (common.tile_size <= 0) {
+  // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
+  // tiles, a quarter of the limit for the tiles in flight, one per thread (half stays for kept
+  // triangulations, the rest for the points and their search structures). The stages after the
+  // tiles still hold the whole triangulation, which is said (docs/tiles.md).
+  constexpr double kOneTileBytesPerPoint = 2600;  // bench/ishape_bench_tiles: flat Delaunay + BC0
+  const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
+  const std::uint64_t flight_bytes = common.memory_limit / 4;
+  double tile_size = common.tile_size;
+  if (tile_size < 0 && common.memory_limit > 0 && double(common.memory_limit) < one_tile_bytes) {
+    const double per_tile = double(flight_bytes) / (kTileBytesPerOwnedPoint * worker_threads(common));
+    // Below ~16 000 points a tile, halos cost more than the tiles save (docs/tiles.md).
+    tile_size = default_tile_size(points.points, std::size_t(std::max(per_tile, 16000.0)));
+    if (!common.quiet)
+      std::fprintf(stderr,
+                   "ishape: --memory-limit %.0f MB: tiles of side %g; it bounds the tile phase only: the "
+                   "stages after it hold the whole triangulation, about %.0f MB\n",
+                   double(common.memory_limit) / 1048576.0, tile_size, one_tile_bytes / 1048576.0);
+  }
+  if (tile_size <= 0) {
     timer.start("delaunay");
     run.dt = with_file(input, [&] { return delaunay_3d(points.points, worker_threads(common)); });
     return run;
@@ -61,7 +79,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     throw InputError(input + ": only " + std::to_string(points.points.size()) +
                      " point(s); at least 4 are needed in 3D");
   TilingOptions options;
-  options.tile_size = common.tile_size;
+  options.tile_size = tile_size;
+  options.flight_bytes = flight_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
   if (show_progress(common))
@@ -74,10 +93,10 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                    double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
     };
   timer.start("tiles");
-  const TileGrid grid = make_tile_grid(bounding_box(points.points), common.tile_size);
+  const TileGrid grid = make_tile_grid(bounding_box(points.points), tile_size);
   if (kind == Bc0Kind::greedy && grid.size() > 1)
     throw UsageError("--bc0 greedy is the one-tile reference (its closure cascades do not tile, "
-                     "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(common.tile_size) +
+                     "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(tile_size) +
                      " there are " + std::to_string(grid.size()) + " tiles: use --bc0 local");
   if (common.resume && common.work_dir.empty())
     throw UsageError("--resume needs --work-dir: the directory of the run to resume");
@@ -108,6 +127,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   nlohmann::json hist = nlohmann::json::object();
   for (const auto& [r, n] : rounds) hist[std::to_string(r)] = n;
   run.tiling = {{"tile_size", grid.side},
+                {"tile_size_from_memory_limit", common.tile_size < 0},
+                {"largest_tile_points", tiled.largest_tile},
                 {"grid", {grid.dims[0], grid.dims[1], grid.dims[2]}},
                 {"tiles", tiled.tiles},
                 {"points_per_tile", double(points.points.size()) / double(tiled.tiles)},
@@ -123,6 +144,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     run.tiling["tiles_recomputed"] = tiled.recomputed;
     run.tiling["triangulations_read_back"] = tiled.reloads;
     run.tiling["memory_limit_bytes"] = common.memory_limit;
+    if (tiled.tiles_in_flight > 0) run.tiling["tiles_in_flight"] = tiled.tiles_in_flight;
   }
   return run;
 }

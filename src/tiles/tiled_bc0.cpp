@@ -3,6 +3,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -53,6 +54,30 @@ TileGrid make_tile_grid(const Box3& box, double tile_size) {
     g.dims[k] = std::max(1, int(std::ceil((box.hi[k] - box.lo[k]) / g.side)));
   if (g.size() > (1u << 24)) throw std::invalid_argument("tile size too small: more than 2^24 tiles");
   return g;
+}
+
+double default_tile_size(std::span<const Point3> points, std::size_t max_points) {
+  if (points.size() <= max_points) return 0;
+  const Box3 box = bounding_box(points);
+  double side = 0;
+  for (int k = 0; k < 3; ++k) side = std::max(side, box.hi[k] - box.lo[k]);
+  auto fits = [&](double s) {
+    const TileGrid grid = make_tile_grid(box, s);  // throws beyond 2^24 tiles
+    std::vector<std::uint32_t> count(grid.size(), 0);
+    std::uint32_t largest = 0;
+    for (const Point3& p : points) largest = std::max(largest, ++count[grid.tile_of(p)]);
+    return largest <= max_points;
+  };
+  do side /= 2;
+  while (!fits(side));
+  // Then the largest side in [side, 2·side) that fits, to 1/16 of side (a grid's largest tile
+  // does not grow monotonically with its side, so this is a good side, not the best).
+  double lo = side, hi = 2 * side;
+  for (int step = 0; step < 4; ++step) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 namespace {
@@ -159,6 +184,15 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     tiles[slot[g]].owned.push_back(v);  // ascending
   }
   r.tiles = tiles.size();
+  for (const Tile& t : tiles) r.largest_tile = std::max(r.largest_tile, t.owned.size());
+  // Tiles in flight: TBB's threads, or fewer when their estimated memory must fit flight_bytes.
+  int in_flight = tbb::this_task_arena::max_concurrency();
+  if (options.flight_bytes > 0) {
+    const double per_tile = kTileBytesPerOwnedPoint * double(std::max<std::size_t>(r.largest_tile, 1));
+    in_flight = std::clamp(int(double(options.flight_bytes) / per_tile), 1, in_flight);
+    r.tiles_in_flight = in_flight;
+  }
+  tbb::task_arena arena(in_flight);
   r.grid_tiles = grid_id;
   std::sort(r.grid_tiles.begin(), r.grid_tiles.end());
 
@@ -167,7 +201,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
   std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       Tile& t = tiles[i];
       bool done = false;
@@ -220,7 +254,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         options.progress(++tiles_done, tiles.size(), points_done += t.owned.size());
       }
     }
-  });
+  }); });
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
   r.resumed = resumed, r.recomputed = recomputed;
 
@@ -247,7 +281,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     for (const Tile& t : tiles) any |= !t.inbox.empty();
     if (!any) break;
     ++r.closure_rounds;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         Tile& t = tiles[i];
         if (t.inbox.empty()) continue;
@@ -279,7 +313,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
         unload(t);
       }
-    });
+    }); });
     for (Tile& t : tiles) {  // deliver in tile order
       r.messages += t.outbox.size();
       for (const Triple& g : t.outbox) tiles[tile_of[g[0]]].inbox.push_back(g);

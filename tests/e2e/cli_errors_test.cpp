@@ -244,6 +244,33 @@ TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   EXPECT_FALSE(std::filesystem::exists(dir() + "/wd_blocked.ply"));
 }
 
+TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit) {
+  std::string pts;
+  std::uint64_t seed = 8;
+  for (int i = 0; i < 20000 * 3; ++i) pts += std::to_string(synth::uniform01(seed)) + (i % 3 == 2 ? "\n" : " ");
+  const std::string in = file("limit_input.xyz", pts), one = dir() + "/limit_one.ply", tiled = dir() + "/limit_tiled.ply",
+                    roomy = dir() + "/limit_roomy.ply";
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  ASSERT_EQ(run("bc0 " + in + " -o " + one + " -q").code, 0);
+  // 20 MB is less than a one-tile run needs (about 50 MB): tiles, and a line that says what the
+  // limit bounds.
+  const Result r = run("bc0 " + in + " -o " + tiled + " --memory-limit 20M --report " + dir() + "/limit.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("bounds the tile phase only"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(one), slurp(tiled));
+  const std::string report = slurp(dir() + "/limit.json");
+  EXPECT_NE(report.find("\"tile_size_from_memory_limit\": true"), std::string::npos) << report;
+  EXPECT_EQ(report.find("\"tiles\": 1,"), std::string::npos) << report;
+  // 4 GB holds the whole run: one tile, no tiling.
+  const Result big = run("bc0 " + in + " -o " + roomy + " --memory-limit 4G --report " + dir() + "/roomy.json");
+  EXPECT_EQ(big.code, 0) << big.err;
+  EXPECT_EQ(slurp(dir() + "/roomy.json").find("\"tiling\""), std::string::npos);
+  EXPECT_EQ(slurp(one), slurp(roomy));
+}
+
 TEST(CliErrors, CheckComparesConfigurations) {
   std::string text;
   std::uint64_t s = 11;

@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <map>
 
 #include "ishape/bc/local_bc0.h"
 #include "ishape/bc/spanning_triangles.h"
@@ -98,6 +99,40 @@ TEST(TiledBc0, TwoThreadsAndShuffledInputGiveTheSameTriangles) {
   EXPECT_EQ(one.triangles, two.triangles);
   EXPECT_EQ(one.cells, two.cells);
   EXPECT_EQ(one.triangles, one_global_run(canonical(raw)).bc0);
+}
+
+TEST(TiledBc0, DefaultTileSizeKeepsEveryTileWithinItsPointsAndFlightBytesBoundTheTilesAtOnce) {
+  std::uint64_t seed = 21;
+  std::vector<Point3> raw;
+  for (int i = 0; i < 6000; ++i)  // denser in one corner, so tiles differ in size
+    raw.push_back({std::pow(synth::uniform01(seed), 2.0), synth::uniform01(seed), 0.3 * synth::uniform01(seed)});
+  const std::vector<Point3> points = canonical(raw);
+  EXPECT_EQ(default_tile_size(points, 6000), 0.0);
+  for (std::size_t max_points : {3000u, 700u, 150u}) {
+    const double side = default_tile_size(points, max_points);
+    ASSERT_GT(side, 0.0);
+    // Counted here, independently of the code under test: cubes of that side from the low corner.
+    const Box3 box = bounding_box(points);
+    std::map<std::array<long, 3>, std::size_t> count;
+    std::size_t largest = 0;
+    for (const Point3& p : points) {
+      const std::array<long, 3> key{long(std::floor((p.x - box.lo[0]) / side)), long(std::floor((p.y - box.lo[1]) / side)),
+                                    long(std::floor((p.z - box.lo[2]) / side))};
+      largest = std::max(largest, ++count[key]);
+    }
+    EXPECT_LE(largest, max_points) << "side " << side;
+    EXPECT_GT(largest, max_points / 16) << "side " << side << ": far smaller tiles than needed";
+  }
+  TilingOptions o;
+  o.tile_size = default_tile_size(points, 700);
+  o.flight_bytes = 1;  // less than any tile: one at a time
+  const TiledBc0 tiled = [&] {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    return tiled_local_bc0(points, o);
+  }();
+  EXPECT_EQ(tiled.tiles_in_flight, 1);
+  EXPECT_LE(tiled.largest_tile, 700u);
+  EXPECT_EQ(tiled.triangles, one_global_run(points).bc0);
 }
 
 TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {

@@ -27,7 +27,21 @@ struct TilingOptions {
   bool resume = false;  // reuse the store's intact files of this run; damaged ones are recomputed
   std::size_t keep_bytes = std::numeric_limits<std::size_t>::max();
   std::function<void(const std::string&)> notice;  // one line per recomputed damaged file
+  // > 0: the tiles processed at once are as many as fit in this many bytes by the estimate
+  // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads).
+  std::uint64_t flight_bytes = 0;
 };
+
+// What a tile in flight takes per owned point, estimated from its parts (docs/tiles.md): about
+// 2.2 points held per owned point on surface samples at a few thousand points a tile, each with
+// CGAL's triangulation (about 600 bytes a point) and the flat arrays built from it (about 1 300)
+// alive together when the tile is flattened; rounded up.
+inline constexpr double kTileBytesPerOwnedPoint = 6000;
+
+// A tile side for which no tile owns more than `max_points`: halving from the box's extent until
+// it fits, then bisecting towards the next larger side; 0 when all points fit in one tile.
+// Throws std::invalid_argument if that takes more than 2^24 tiles.
+double default_tile_size(std::span<const Point3> points, std::size_t max_points);
 
 // The key of a tiled run: a hash of the point set, the tile size and the first halo, so a store's
 // files are reused only by the same run.
@@ -67,6 +81,8 @@ struct TiledBc0 {
   std::size_t local_points = 0;                     // Σ over tiles of owned + halo points
   std::size_t resumed = 0, recomputed = 0;          // tiles read from the store, damaged files redone
   std::size_t reloads = 0;                          // triangulations read back from the store
+  std::size_t largest_tile = 0;                     // owned points of the largest tile
+  int tiles_in_flight = 0;                          // the bound flight_bytes gave (0: none)
 };
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);
