@@ -81,7 +81,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   const double scale = global.diagonal();
   double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, owned, tile);
   out.initial_halo = h;
-  constexpr int kPatientRounds = 16;
+  // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may give
+  // up a point at a time: after kPatientRounds each open cell fetches up to 16 violators, after
+  // kImpatientRounds the halo box also doubles each round.
+  constexpr int kPatientRounds = 16, kImpatientRounds = 48;
+  std::size_t per_cell = 1;
   constexpr double kShellWidth = 8;  // in halo widths
   // Per global id. A pending point was fetched this round and is inserted at the next: a cell
   // whose sphere holds one is not final, but needs no other point, since that insertion
@@ -150,11 +154,16 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       }
       auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
       bool settled = false;
-      VertexId found_one = kNone;
+      // Violators nearest first: one is fetched (per_cell after the patient rounds), none when
+      // a pending one comes first.
+      bool violated = false;
+      std::size_t fetched = 0;
       auto take = [&](VertexId q) {
         if (held(q) || !violates(q)) return false;
-        found_one = q;
-        return true;
+        violated = true;
+        if (mark[q] == kPending) return true;
+        note_missing(q);
+        return ++fetched >= per_cell;
       };
       if (b.radius <= scale) {
         // The point nearest the centre that is not held and lies in or on the sphere (CGAL's
@@ -200,12 +209,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           };
           nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near, 16);
           // The halo box's buckets hold only held points.
-          if (found_one == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, u, margin, take_near, &halo);
+          if (!violated) buckets.for_each_beyond({a.x, a.y, a.z}, u, margin, take_near, &halo);
         }
       }
-      if (found_one == kNone) return true;
-      note_missing(found_one);  // unless it is pending already
-      return false;
+      return !violated;
     }
     // A hull facet, its normal pointing out of the hull.
     const Point3& a = p[0];
@@ -274,10 +281,9 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
     for (VertexId v : missing) mark[v] = kHalo;
-    // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may
-    // give up a point at a time; after kPatientRounds the halo box doubles each round too, so
-    // the fast test certifies everything within log rounds.
-    if (out.rounds >= kPatientRounds) widen_halo(2 * h);
+    // After kImpatientRounds the fast test certifies everything within log rounds.
+    if (out.rounds >= kPatientRounds) per_cell = 16;
+    if (out.rounds >= kImpatientRounds) widen_halo(2 * h);
   }
   std::sort(local.begin(), local.end());
   std::vector<Point3> p(local.size());
