@@ -127,6 +127,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // settled it: take accepted a point, or every point within r2 was offered.
   std::vector<VertexId> near_ids;
   std::vector<double> near_d2;
+  std::vector<std::pair<double, VertexId>> on_plane;  // a hull facet's candidates on its plane
   auto nearest_first = [&](const auto& index, const Vec& center, double r2, auto&& take, std::size_t widest = 256) {
     for (std::size_t k = 16; k <= widest; k *= 4) {  // each widening offers all again (ties may reorder)
       near_ids.resize(k), near_d2.resize(k);
@@ -231,12 +232,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
     VertexId best = kNone;
     double best_value = 0;
+    on_plane.clear();
     auto consider = [&](VertexId q) {  // returns |q − centre|²
       const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
       const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
       if (held(q) || height < -margin) return d2;
       const double value = height <= margin ? -std::numeric_limits<double>::infinity() : (d2 - r2) / height;
+      if (height <= margin) on_plane.push_back({d2, q});
       if (best == kNone || value < best_value) best = q, best_value = value;
       return d2;
     };
@@ -255,6 +258,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     }, 64);
     if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
     if (best == kNone) return true;
+    if (best_value == -std::numeric_limits<double>::infinity()) {
+      // Points on the plane (a planar face of the hull, like the soles of a scanned statue's
+      // feet): the 16 nearest the centre at once, or the face is walked a point per round.
+      std::sort(on_plane.begin(), on_plane.end());  // by distance, then id
+      on_plane.erase(std::unique(on_plane.begin(), on_plane.end()), on_plane.end());
+      for (std::size_t i = 0; i < std::min<std::size_t>(on_plane.size(), 16); ++i) note_missing(on_plane[i].second);
+      return false;
+    }
     note_missing(best);  // unless it is pending already
     return false;
   };
