@@ -55,7 +55,6 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
 }
 
 int GrowingDt3::dimension() const { return impl_->dt.dimension(); }
-std::size_t GrowingDt3::num_vertices() const { return impl_->dt.number_of_vertices(); }
 
 std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
   Dt& dt = impl_->dt;

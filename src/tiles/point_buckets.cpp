@@ -89,7 +89,6 @@ struct PointSubsetTree::Tree {
 PointSubsetTree::PointSubsetTree(std::span<const Point3> points, std::vector<VertexId> ids)
     : tree_(ids.empty() ? nullptr : std::make_unique<Tree>(points, std::move(ids))) {}
 PointSubsetTree::~PointSubsetTree() = default;
-std::size_t PointSubsetTree::size() const { return tree_ ? tree_->cloud.ids.size() : 0; }
 
 bool PointSubsetTree::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
                                       void* f) const {

@@ -2,9 +2,9 @@
 #include "ishape/tiles/tile_delaunay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -142,7 +142,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v);
   };
   // Whether a needed cell is final: no point not held may lie in or on its sphere (finite) or
-  // beyond its plane (a hull facet). If one may, fetches one such point and returns false.
+  // beyond its plane (a hull facet). If one may, fetches such points (none when a pending one
+  // violates it) and returns false.
   auto certify = [&](const GrowingDt3::OpenCell& cell) {
     const auto& p = cell.p;
     if (!cell.infinite) {
@@ -167,14 +168,13 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         return ++fetched >= per_cell;
       };
       if (b.radius <= scale) {
-        // The point nearest the centre that is not held and lies in or on the sphere (CGAL's
-        // exact test) is fetched: the deepest violator, the likeliest global neighbour. The
-        // k-d tree search widens while the nearest points are held or outside yet within the
-        // conservative radius; when the k-th nearest is beyond it, the cell is certified.
-        // Among the shell's points when the ball lies in the shell box.
         // A range query first: most of these balls hold no point not held, and proving that
-        // visits only the part of the tree the ball meets (a nearest-point query must look
-        // beyond the sphere).
+        // visits only the part of the k-d tree the ball meets (a nearest-point query must look
+        // beyond the sphere). Otherwise the point nearest the centre that is not held and lies
+        // in or on the sphere (CGAL's exact test) is fetched: the deepest violator, the likeliest
+        // global neighbour; the search widens while the nearest points are held or outside yet
+        // within the conservative radius. Both among the shell's points when the ball lies in
+        // the shell box.
         const double r2 = b.radius * b.radius;
         auto open_candidate = [&](VertexId q) { return !held(q); };
         if (inside_halo(b, global, shell_box)) {

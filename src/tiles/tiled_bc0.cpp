@@ -254,7 +254,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         options.progress(++tiles_done, tiles.size(), points_done += t.owned.size());
       }
     }
-  }); });
+  });
+  });
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
   r.resumed = resumed, r.recomputed = recomputed;
 
@@ -313,7 +314,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
         unload(t);
       }
-    }); });
+    });
+  });
     for (Tile& t : tiles) {  // deliver in tile order
       r.messages += t.outbox.size();
       for (const Triple& g : t.outbox) tiles[tile_of[g[0]]].inbox.push_back(g);

@@ -37,7 +37,6 @@ class GrowingDt3 {
   // Inserts points[ids[i]] (distinct, not yet inserted) with global id ids[i].
   void insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed);
   int dimension() const;  // -1 when empty, 3 once four points span space
-  std::size_t num_vertices() const;
 
   // The open needed cells, each once, ordered by key. Requires dimension 3. A needed vertex
   // whose needed cells are all final is not visited again (its star can no longer change).

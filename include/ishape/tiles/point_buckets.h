@@ -94,7 +94,6 @@ class PointSubsetTree {
   ~PointSubsetTree();
   PointSubsetTree(const PointSubsetTree&) = delete;
   PointSubsetTree& operator=(const PointSubsetTree&) = delete;
-  std::size_t size() const;
   // As PointBuckets::nearest, among the subset (ids are the points' own ids).
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
   template <class F>
