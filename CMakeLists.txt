@@ -84,6 +84,7 @@ add_library(ishape_recon3d
   src/recon3d/cover_holes_min_cut.cpp
   src/recon3d/cover_holes_thesis.cpp
   src/recon3d/star_repair3d.cpp
+  src/recon3d/conform3d.cpp
   src/recon3d/inflate3d.cpp
   src/recon3d/sculpt3d.cpp
   src/recon3d/connect_components3d.cpp

@@ -22,6 +22,7 @@ add_executable(ishape_tests
   bc/bc0_3d_test.cpp
   label/classify_bc0_test.cpp
   recon3d/recon3d_stages_test.cpp
+  recon3d/conform3d_test.cpp
   mesh/mesh_check_test.cpp
   e2e/shared_data_2d_test.cpp
   e2e/ground_truth_2d_test.cpp

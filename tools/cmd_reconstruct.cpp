@@ -17,7 +17,7 @@ namespace ishape::cli {
 
 namespace {
 struct ReconstructOptions {
-  std::string input, output, bc0 = "local", holes = "cut", stop_after = "fairing";
+  std::string input, output, bc0 = "local", holes = "cut", conforming = "auto", stop_after = "fairing";
   bool keep_pieces = false, fairing = false;
   bool show_bc0 = false;
   CommonOptions common;
@@ -36,6 +36,9 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
   options.holes = o.holes == "none"     ? HoleCover::none
                   : o.holes == "thesis" ? HoleCover::thesis
                                         : HoleCover::min_cut;
+  options.conforming = o.conforming == "on"    ? Conforming::on
+                       : o.conforming == "off" ? Conforming::off
+                                               : Conforming::with_thesis_cover;
   options.stop_after = *stage_3d_from_name(o.stop_after);
   options.connect = !o.keep_pieces;
   options.fairing = o.fairing;
@@ -61,6 +64,17 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     if (!run.tiling.is_null()) rep["tiling"] = run.tiling;
     rep["delaunay_triangles"] = dt.num_triangles();
     rep["bc0_triangles"] = r.bc0.size();
+    rep["conforming"] = {{"ran", r.conformed},
+                         {"non_conforming_found", r.conforming.found()},
+                         {"isolated_deflated_vertices", r.conforming.isolated_vertices},
+                         {"pinched_edges", r.conforming.pinched_edges},
+                         {"vertices_without_one_umbrella", r.conforming.no_umbrella_vertices},
+                         {"entities_repaired", r.conforming.repaired},
+                         {"entities_left", r.conforming.left},
+                         {"passes", r.conforming.passes},
+                         {"cells_filled_by_neighbourhood_hull", r.conforming.hull_cells},
+                         {"cells_filled_by_smallest_sum", r.conforming.addable_cells},
+                         {"cells_filled_whole_star", r.conforming.star_cells}};
     nlohmann::json rounds = nlohmann::json::array();
     for (const HoleCoverRound& h : r.cover.rounds)
       rounds.push_back({{"oriented", h.oriented},
@@ -206,14 +220,18 @@ Subcommand add_reconstruct(CLI::App& app) {
   sub->add_option("--bc0", o->bc0, "BC0 definition: local (default) or greedy (Algorithm 1/2)")
       ->check(CLI::IsMember({"local", "greedy"}));
   sub->add_flag("--show-bc0", o->show_bc0, "2D SVG output: draw the Minimum Boundary Complex too");
+  sub->add_option("--conforming", o->conforming,
+                  "3D: repair non-conforming entities of BC0 before the hull-hole cover "
+                  "(Algorithm 12): auto (default: with --holes thesis only), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   sub->add_option("--holes", o->holes,
                   "3D hull-hole cover: cut (default, minimum cut), thesis (the thesis' OCB "
                   "detection and disk cover, for comparison) or none")
       ->check(CLI::IsMember({"cut", "thesis", "none"}));
   sub->add_option("--stop-after", o->stop_after,
-                  "3D: write the surface after this stage: bc0, holes, segmentation, inflating, "
-                  "sculpturing, connecting, fairing (default: all stages)")
-      ->check(CLI::IsMember({"bc0", "holes", "segmentation", "inflating", "sculpturing",
+                  "3D: write the surface after this stage: bc0, conforming, holes, segmentation, "
+                  "inflating, sculpturing, connecting, fairing (default: all stages)")
+      ->check(CLI::IsMember({"bc0", "conforming", "holes", "segmentation", "inflating", "sculpturing",
                              "connecting", "fairing"}));
   sub->add_flag("--fairing", o->fairing,
                 "3D: mesh fairing by edge flips inside Delaunay tetrahedra (Algorithm 10); smoother, "

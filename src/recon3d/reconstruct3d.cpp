@@ -9,9 +9,9 @@
 namespace ishape {
 
 namespace {
-constexpr const char* kNames[] = {"bc0",         "holes",      "segmentation", "inflating",
-                                  "sculpturing", "connecting", "fairing"};
-constexpr int kStages = 7;
+constexpr const char* kNames[] = {"bc0",        "conforming",  "holes",      "segmentation",
+                                  "inflating",  "sculpturing", "connecting", "fairing"};
+constexpr int kStages = 8;
 }  // namespace
 
 const char* stage_3d_name(Stage3d stage) { return kNames[int(stage)]; }
@@ -57,6 +57,17 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   };
   auto stop_here = [&](Stage3d stage) { return o.stop_after == stage; };
   if (stop_here(Stage3d::bc0)) {
+    s.outside = flood_outside(dt, wall);
+    return finish();
+  }
+  // The column of the thesis' Table 6.2 is always there; the stage runs when asked for.
+  timer.start("conforming");
+  if (o.conforming == Conforming::on ||
+      (o.conforming == Conforming::with_thesis_cover && o.holes == HoleCover::thesis)) {
+    r.conforming = conform_3d(dt, wall);
+    r.conformed = true;
+  }
+  if (stop_here(Stage3d::conforming)) {
     s.outside = flood_outside(dt, wall);
     return finish();
   }

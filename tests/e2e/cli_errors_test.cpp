@@ -124,11 +124,26 @@ TEST(CliErrors, ThreeDimensionalCommandsWork) {
     EXPECT_NE(j.find("\"closed\": true"), std::string::npos) << ext << j;
     EXPECT_NE(j.find("\"manifold\": true"), std::string::npos) << ext << j;
   }
-  for (const char* stage : {"bc0", "holes", "segmentation", "inflating", "sculpturing", "connecting", "fairing"})
+  for (const char* stage : {"bc0", "conforming", "holes", "segmentation", "inflating", "sculpturing", "connecting", "fairing"})
     EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after " + stage).code, 0) << stage;
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --fairing").code, 0);
   for (const char* holes : {"thesis", "none"})
     EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --holes " + holes).code, 0) << holes;
+  // Conforming (Algorithm 12) on request: its counts in the report, still a closed manifold.
+  r = run("reconstruct " + pts + " -o " + dir() + "/conf.ply -q --conforming on --report " + dir() + "/conf.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  {
+    std::ifstream in(dir() + "/conf.json");
+    const std::string j((std::istreambuf_iterator<char>(in)), {});
+    for (const char* key : {"\"ran\": true", "\"non_conforming_found\"", "\"entities_left\": 0", "\"conforming\": "})
+      EXPECT_NE(j.find(key), std::string::npos) << key;
+    EXPECT_EQ(run("inspect " + dir() + "/conf.ply -q --points " + pts + " --report " + dir() + "/insp.json").code, 0);
+    std::ifstream ins(dir() + "/insp.json");
+    const std::string k((std::istreambuf_iterator<char>(ins)), {});
+    EXPECT_NE(k.find("\"closed\": true"), std::string::npos) << k;
+    EXPECT_NE(k.find("\"manifold\": true"), std::string::npos) << k;
+  }
+  EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --conforming maybe").code, 2);
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after polishing").code, 2);
   EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.svg -q").code, 2);
   const std::string holed = file("holed.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n");

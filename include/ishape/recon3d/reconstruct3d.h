@@ -8,6 +8,7 @@
 #include "ishape/core/bc0_kind.h"
 #include "ishape/core/stage_timer.h"
 #include "ishape/delaunay/flat_dt3.h"
+#include "ishape/recon3d/conform3d.h"
 #include "ishape/recon3d/connect_components3d.h"
 #include "ishape/recon3d/fair3d.h"
 #include "ishape/recon3d/hole_cover3d.h"
@@ -19,14 +20,20 @@ namespace ishape {
 
 // Stages of the 3D method in the order they run; `stop_after` ends the pipeline after one of them
 // and returns the surface at that point.
-enum class Stage3d { bc0, holes, segmentation, inflating, sculpturing, connecting, fairing };
+enum class Stage3d {
+  bc0, conforming, holes, segmentation, inflating, sculpturing, connecting, fairing
+};
 std::optional<Stage3d> stage_3d_from_name(const std::string& name);
 const char* stage_3d_name(Stage3d stage);
 
 enum class HoleCover { min_cut, thesis, none };
+// Algorithm 12 before the cover: by default only with the thesis' cover, whose hole detection
+// needs it; the minimum cut does better without it (docs/decisions-3d-surface.md).
+enum class Conforming { with_thesis_cover, on, off };
 
 struct Reconstruct3dOptions {
   Bc0Kind bc0 = Bc0Kind::local;
+  Conforming conforming = Conforming::with_thesis_cover;
   HoleCover holes = HoleCover::min_cut;
   Stage3d stop_after = Stage3d::fairing;
   bool fairing = false;  // Algorithm 10; off by default (docs/decisions-3d-surface.md)
@@ -37,6 +44,8 @@ struct Reconstruct3dOptions {
 
 struct Reconstruction3d {
   std::vector<TriangleId> bc0;                  // sorted
+  Conforming3d conforming;                      // Algorithm 12 (all 0 when it did not run)
+  bool conformed = false;                       // whether it ran
   HoleCover3d cover;                            // --holes cut
   ThesisHoleCover thesis_cover;                 // --holes thesis
   bool inflating_first = false;                 // the stage order kept (decisions-3d-surface.md)
@@ -56,8 +65,9 @@ struct Reconstruction3d {
 };
 
 // The 3D boundary construction (thesis chapter 5, ALGORITHMS.md §3) on a Delaunay triangulation:
-// BC0 -> hull-hole cover -> flood from infinity -> star repair and inflating -> sculpturing and
-// membranes -> joining pieces, exposing buried points -> fairing (optional).
+// BC0 -> conforming (optional) -> hull-hole cover -> flood from infinity -> star repair and
+// inflating -> sculpturing and membranes -> joining pieces, exposing buried points -> fairing
+// (optional).
 // Stage timings go to `timer` under the names of stage_3d_name (plus "extract"); the Delaunay
 // stage is the caller's.
 Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& options,
