@@ -57,6 +57,10 @@ int run_inspect(const InspectOptions& o) {
     const GroundTruthComparison c = compare_with_ground_truth(mesh, gt, o.samples);
     r["ground_truth"] = o.gt;
     r["hausdorff_relative"] = c.hausdorff_relative;
+    r["mesh_to_truth_relative"] = c.to_truth_relative;
+    r["mesh_to_truth_farthest_at"] = {c.to_truth_at.x, c.to_truth_at.y, c.to_truth_at.z};
+    r["truth_to_mesh_relative"] = c.from_truth_relative;
+    r["truth_to_mesh_farthest_at"] = {c.from_truth_at.x, c.from_truth_at.y, c.from_truth_at.z};
     r["ground_truth_recall"] = c.recall;
     r["ground_truth_precision"] = c.precision;
   }

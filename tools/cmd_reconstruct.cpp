@@ -122,6 +122,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["inside_pieces"] = joined(r.inside_pieces);
     rep["cavities"] = joined(r.cavities);
     rep["cells_moved_to_expose_points"] = r.exposed;
+    rep["tent_vertices_reseated"] = r.reseated;
     rep["fairing"] = o.fairing;
     if (o.fairing)
       rep["fairing_flips"] = r.fairing.flips, rep["mean_curvature_before_fairing"] = r.fairing.mean_curvature_before,

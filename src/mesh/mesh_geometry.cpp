@@ -87,20 +87,26 @@ std::vector<P3> samples_of(const MeshData& m, std::size_t count) {
   return out;
 }
 
-// max over `from` of the distance to the triangles of `to`.
-double one_sided(const std::vector<P3>& from, const MeshData& to) {
+// max over `from` of the distance to the triangles of `to`, and where it is reached.
+struct Farthest {
+  double distance = 0;
+  Point3 at{0, 0, 0};
+};
+Farthest one_sided(const std::vector<P3>& from, const MeshData& to) {
   using Triangles = std::vector<K::Triangle_3>;
   using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
   Triangles tris;
   for (const auto& f : to.triangles)
     tris.emplace_back(cgal(to.vertices[f[0]]), cgal(to.vertices[f[1]]), cgal(to.vertices[f[2]]));
-  if (tris.empty()) return std::numeric_limits<double>::infinity();
+  if (tris.empty()) return {std::numeric_limits<double>::infinity(), {0, 0, 0}};
   Tree tree(tris.begin(), tris.end());
   tree.accelerate_distance_queries();
   double worst = 0;
-  for (const P3& p : from) worst = std::max(worst, tree.squared_distance(p));
-  return std::sqrt(worst);
+  Point3 at{0, 0, 0};
+  for (const P3& p : from)
+    if (const double d = tree.squared_distance(p); d > worst) worst = d, at = {p.x(), p.y(), p.z()};
+  return {std::sqrt(worst), at};
 }
 
 std::set<std::array<Point3, 3>, bool (*)(const std::array<Point3, 3>&, const std::array<Point3, 3>&)>
@@ -160,9 +166,12 @@ GroundTruthComparison compare_with_ground_truth(const MeshData& mesh, const Mesh
     diag = std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) +
                      (hi.z - lo.z) * (hi.z - lo.z));
   }
-  const double h = std::max(one_sided(samples_of(mesh, samples_per_mesh), truth),
-                            one_sided(samples_of(truth, samples_per_mesh), mesh));
-  r.hausdorff_relative = diag > 0 ? h / diag : h;
+  const Farthest to = one_sided(samples_of(mesh, samples_per_mesh), truth);
+  const Farthest from = one_sided(samples_of(truth, samples_per_mesh), mesh);
+  const double scale = diag > 0 ? diag : 1;
+  r.to_truth_relative = to.distance / scale, r.to_truth_at = to.at;
+  r.from_truth_relative = from.distance / scale, r.from_truth_at = from.at;
+  r.hausdorff_relative = std::max(to.distance, from.distance) / scale;
   auto gt = make_set(), ours = make_set();
   for (const auto& f : truth.triangles) gt.insert(sorted_corners(truth, f));
   for (const auto& f : mesh.triangles) ours.insert(sorted_corners(mesh, f));

@@ -1,8 +1,9 @@
 #include "ishape/recon3d/expose_vertices3d.h"
 
-#include "ishape/recon3d/extract_surface.h"
-
 #include <algorithm>
+
+#include "ishape/recon3d/extract_surface.h"
+#include "ishape/recon3d/geometry3d.h"
 
 namespace ishape {
 
@@ -62,6 +63,63 @@ bool touches(const LabelState3d& s, CellId c, std::uint8_t label) {
     if (s.outside[d] == label) return true;
   return false;
 }
+
+// The moves that can bring v, with all cells around it labelled `here`, onto the surface: one
+// cell of its star next to the other label, in id order; then two: one of its star and its
+// neighbour next to the other label. Infinite cells and `skip` never move. Calls f(cells) until
+// it returns true; returns whether one did.
+template <class F>
+bool for_each_exposing_move(const LabelState3d& s, VertexId v, std::uint8_t here, CellId skip, F&& f) {
+  const FlatDt3& dt = *s.dt;
+  const std::uint8_t to = !here;
+  const auto around = dt.cells_around(v);
+  auto movable = [&](CellId c) { return c != skip && !dt.is_infinite(c); };
+  for (CellId c : around)
+    if (movable(c) && touches(s, c, to) && f(std::vector<CellId>{c})) return true;
+  for (CellId c : around) {
+    if (!movable(c) || touches(s, c, to)) continue;
+    for (CellId d : dt.cell_n[c])
+      if (s.outside[d] == here && movable(d) && touches(s, d, to) && f(std::vector<CellId>{d, c}))
+        return true;
+  }
+  return false;
+}
+
+// Surface area among the facets of `cells` (only these change when the cells change label).
+double area_part(const LabelState3d& s, const std::vector<CellId>& cells) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<TriangleId> ts;
+  for (CellId c : cells)
+    for (TriangleId t : dt.cell_t[c])
+      if (t != kNone) ts.push_back(t);
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  double area = 0;
+  for (TriangleId t : ts)
+    if (s.on_surface(t)) {
+      const auto& v = dt.tri_v[t];
+      const Point3 &a = dt.points[v[0]], &b = dt.points[v[1]], &c = dt.points[v[2]];
+      using geom::operator-;
+      area += 0.5 * geom::norm(geom::cross(b - a, c - a));
+    }
+  return area;
+}
+
+// The cell whose three facets at v are v's only surface triangles, or kNone.
+CellId tent_cell(const LabelState3d& s, VertexId v) {
+  const FlatDt3& dt = *s.dt;
+  std::size_t on = 0;
+  for_each_triangle_at(dt, v, [&](TriangleId t) { on += s.on_surface(t); });
+  if (on != 3) return kNone;
+  for (CellId c : dt.cells_around(v)) {
+    if (dt.is_infinite(c)) continue;
+    bool all = true;
+    for (int i = 0; i < 4; ++i)
+      if (dt.cell_v[c][i] != v) all = all && s.on_surface(dt.cell_t[c][i]);
+    if (all) return c;
+  }
+  return kNone;
+}
 }  // namespace
 
 std::size_t expose_buried_vertices(LabelState3d& s) {
@@ -75,25 +133,68 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
       if (surface_fan_status(s, v, scratch) != FanStatus::none) continue;
       // All cells around v have one label: buried (inside) or floating (outside). The cells to
       // move take the other label.
-      const auto around = dt.cells_around(v);
-      const std::uint8_t here = s.outside[around[0]], to = !here;
-      bool done = false;
-      // One cell of v's star next to the other label, in id order; then two: one of v's star
-      // and its neighbour next to the other label. Infinite cells never move.
-      for (CellId c : around)
-        if (!done && !dt.is_infinite(c) && touches(s, c, to) && try_expose(s, v, {c}, to, scratch))
-          done = true, moved += 1;
-      for (CellId c : around) {
-        if (done || dt.is_infinite(c) || touches(s, c, to)) continue;
-        for (CellId d : dt.cell_n[c])
-          if (!done && s.outside[d] == here && !dt.is_infinite(d) && touches(s, d, to) &&
-              try_expose(s, v, {d, c}, to, scratch))
-            done = true, moved += 2;
-      }
+      const std::uint8_t here = s.outside[dt.cells_around(v)[0]];
+      const bool done = for_each_exposing_move(s, v, here, kNone, [&](const std::vector<CellId>& cells) {
+        if (!try_expose(s, v, cells, !here, scratch)) return false;
+        moved += cells.size();
+        return true;
+      });
       again = again || done;
     }
   }
   return moved;
+}
+
+std::size_t reseat_tent_vertices(LabelState3d& s) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<std::array<VertexId, 2>> scratch;
+  std::size_t reseated = 0;
+  // Only a vertex on exactly three surface triangles can be a tent: counts up front, then kept
+  // for the vertices of the cells each re-seat changes.
+  std::vector<std::uint32_t> on(dt.num_vertices(), 0);
+  for (TriangleId t : surface_triangles(s))
+    for (VertexId v : dt.tri_v[t]) ++on[v];
+  for (VertexId v = 0; v < dt.num_vertices(); ++v) {
+    if (on[v] != 3) continue;
+    const CellId tent = tent_cell(s, v);
+    if (tent == kNone) continue;
+    // With the tent's cell on the other side, every cell around v has one label: expose v by
+    // another move, and keep the one that lowers the surface area most (first in move order on
+    // ties), if any does. The Euler characteristic and manifold vertices are kept as in exposing.
+    const std::uint8_t here = !s.outside[tent];
+    double best = 0;
+    std::vector<CellId> best_cells;
+    for_each_exposing_move(s, v, here, tent, [&](const std::vector<CellId>& move) {
+      std::vector<CellId> cells = move;
+      cells.push_back(tent);
+      const double area_before = area_part(s, cells);
+      const long euler_before = euler_part(s, cells, scratch);
+      s.outside[tent] = here;
+      for (CellId c : move) s.outside[c] = !here;
+      bool ok = surface_fan_status(s, v, scratch) == FanStatus::one_fan;
+      for (CellId c : cells)
+        for (VertexId w : dt.cell_v[c])
+          ok = ok && (w == dt.infinite_vertex() || surface_fan_status(s, w, scratch) == FanStatus::one_fan);
+      ok = ok && euler_part(s, cells, scratch) == euler_before;
+      const double gain = area_before - area_part(s, cells);
+      if (ok && gain > best) best = gain, best_cells = move;
+      s.outside[tent] = !here;
+      for (CellId c : move) s.outside[c] = here;
+      return false;  // look at every move
+    });
+    if (best_cells.empty()) continue;
+    s.outside[tent] = here;
+    for (CellId c : best_cells) s.outside[c] = !here;
+    ++reseated;
+    best_cells.push_back(tent);
+    for (CellId c : best_cells)
+      for (VertexId w : dt.cell_v[c])
+        if (w != dt.infinite_vertex()) {
+          on[w] = 0;
+          for_each_triangle_at(dt, w, [&](TriangleId t) { on[w] += s.on_surface(t); });
+        }
+  }
+  return reseated;
 }
 
 }  // namespace ishape

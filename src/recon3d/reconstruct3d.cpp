@@ -101,6 +101,8 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
       out.cavities = connect_pieces_3d(st, 1);
       out.exposed = expose_buried_vertices(st);
     }
+    timer.start("connecting");
+    out.reseated = reseat_tent_vertices(st);
     if (stop_here(Stage3d::connecting) || !o.fairing) return true;
     timer.start("fairing");
     out.fairing = fair_3d(st);

@@ -34,7 +34,6 @@ struct Shortfall {
   double measured;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"elephant", "hausdorff", 0.0123},     // Advancing Front: 0.0161
     {"triceratops", "hausdorff", 0.0197},  // Advancing Front: 0.0287
     {"triceratops", "recall", 0.434},      // of a 0.62 Delaunay ceiling (bar 0.85 x 0.62 = 0.53)
 };

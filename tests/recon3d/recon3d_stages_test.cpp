@@ -275,3 +275,105 @@ TEST(Recon3dStages, SeparateObjectsAreJoinedUnlessPiecesAreKept) {
 }
 
 }  // namespace ishape
+
+#include "ishape/mesh/mesh_topology.h"
+
+namespace ishape {
+
+// A tent across a thin gap: two plates (layers z = -1, 0 and z = 2, 3 of jittered 4 x 4 grids);
+// a point v of the upper plate's lower face is carved out of it and reached instead by the gap
+// cell from three points of the lower plate. Re-seating gives that cell back to the gap and puts
+// v back on the upper plate, where the surface is smaller; the mesh stays closed and manifold,
+// with the same components and genus (checked by the mesh checker, not the labels).
+TEST(Recon3dStages, ATentAcrossAGapIsReseatedOnTheNearerSheet) {
+  std::vector<Point3> p;
+  std::uint64_t seed = 41;
+  for (double z : {-1.0, 0.0, 2.0, 3.0})
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        p.push_back({i + 0.1 * synth::uniform01(seed), j + 0.1 * synth::uniform01(seed),
+                     z + 0.1 * synth::uniform01(seed)});
+  const FlatDt3 dt = triangulate(p);
+  auto lowest = [&](CellId c) {
+    double z = 1e9;
+    for (VertexId w : dt.cell_v[c]) z = std::min(z, dt.points[w].z);
+    return z;
+  };
+  auto highest = [&](CellId c) {
+    double z = -1e9;
+    for (VertexId w : dt.cell_v[c]) z = std::max(z, dt.points[w].z);
+    return z;
+  };
+  // v: the apex of a gap cell on three lower-plate points, inside the upper grid (not its rim).
+  VertexId v = kNone;
+  CellId tent = kNone;
+  for (CellId c = 0; c < dt.num_cells() && tent == kNone; ++c) {
+    if (dt.is_infinite(c)) continue;
+    int low = 0;
+    VertexId apex = kNone;
+    for (VertexId w : dt.cell_v[c]) dt.points[w].z < 1 ? void(++low) : void(apex = w);
+    if (low != 3) continue;
+    const Point3& a = dt.points[apex];
+    if (a.x > 0.5 && a.x < 2.5 && a.y > 0.5 && a.y < 2.5) v = apex, tent = c;
+  }
+  ASSERT_NE(tent, kNone);
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    if (!dt.is_infinite(c) && (highest(c) < 1 || lowest(c) > 1)) s.outside[c] = 0;  // the plates
+  ASSERT_TRUE(non_manifold_vertices(s).empty());
+  auto topology = [&] {
+    MeshData m;
+    m.vertices = dt.points;
+    m.triangles = extract_surface(s);
+    return mesh_topology(m);
+  };
+  EXPECT_EQ(topology().components, 2u);
+  // The tent: v's upper cells leave the plate, the gap cell on three lower-plate points comes in.
+  for (CellId c : dt.cells_around(v))
+    if (!dt.is_infinite(c) && lowest(c) > 1) s.outside[c] = 1;
+  s.outside[tent] = 0;
+  const std::vector<std::uint8_t> tented = s.outside;
+  std::vector<std::array<VertexId, 2>> scratch;
+  ASSERT_EQ(surface_fan_status(s, v, scratch), FanStatus::one_fan);
+  ASSERT_TRUE(non_manifold_vertices(s).empty());
+  const MeshTopology before = topology();
+  ASSERT_TRUE(before.closed && before.manifold);
+  auto area = [&] {
+    double sum = 0;
+    for (const auto& f : extract_surface(s)) {
+      const Point3 &a = dt.points[f[0]], &b = dt.points[f[1]], &c = dt.points[f[2]];
+      const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+      const double wx = c.x - a.x, wy = c.y - a.y, wz = c.z - a.z;
+      const double nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+      sum += 0.5 * std::sqrt(nx * nx + ny * ny + nz * nz);
+    }
+    return sum;
+  };
+  const double area_before = area();
+  // (Points of the outer layers that the jitter puts inside the hull are buried: not our case.)
+  const std::vector<VertexId> off_before = vertices_off_surface(s);
+
+  EXPECT_GE(reseat_tent_vertices(s), 1u);
+  EXPECT_TRUE(s.outside[tent]);
+  EXPECT_LT(area(), area_before);
+  std::size_t at_v = 0;
+  for (const auto& f : extract_surface(s)) {
+    if (f[0] != v && f[1] != v && f[2] != v) continue;
+    ++at_v;
+    for (VertexId w : f) EXPECT_GT(dt.points[w].z, 1) << "v is seated on the upper plate";
+  }
+  EXPECT_GE(at_v, 3u);
+  EXPECT_TRUE(non_manifold_vertices(s).empty());
+  EXPECT_EQ(vertices_off_surface(s), off_before);
+  const MeshTopology after = topology();
+  EXPECT_TRUE(after.closed && after.manifold);
+  EXPECT_EQ(after.components, before.components);
+  EXPECT_EQ(after.genus, before.genus);
+  // Nothing left to re-seat: a second pass changes nothing.
+  const std::vector<std::uint8_t> seated = s.outside;
+  EXPECT_EQ(reseat_tent_vertices(s), 0u);
+  EXPECT_EQ(s.outside, seated);
+  EXPECT_NE(seated, tented);
+}
+
+}  // namespace ishape

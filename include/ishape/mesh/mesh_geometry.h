@@ -22,6 +22,9 @@ std::vector<std::size_t> uninterpolated_points(const MeshData& mesh, std::span<c
 // the mesh (and of mesh triangles present in the ground truth), matched by vertex coordinates.
 struct GroundTruthComparison {
   double hausdorff_relative = 0;
+  // Its two sides: from the mesh to the ground truth and back, with the sample farthest away.
+  double to_truth_relative = 0, from_truth_relative = 0;
+  Point3 to_truth_at{0, 0, 0}, from_truth_at{0, 0, 0};
   double recall = 0;     // ground-truth triangles found / ground-truth triangles
   double precision = 0;  // mesh triangles in the ground truth / mesh triangles
 };

@@ -14,4 +14,11 @@ namespace ishape {
 // cells moved.
 std::size_t expose_buried_vertices(LabelState3d& s);
 
+// A tent: a vertex whose only surface triangles are the three faces at it of one cell — a point
+// of the other sheet of a thin fold, reached across the gap (sculpturing cannot remove the cell:
+// the point would leave the surface). The cell changes side and the point is exposed by another
+// move as above, the one that lowers the surface area most; nothing changes when none does.
+// Vertices in id order, one pass. Returns the vertices re-seated.
+std::size_t reseat_tent_vertices(LabelState3d& s);
+
 }  // namespace ishape

@@ -55,6 +55,7 @@ struct Reconstruction3d {
   StarRepair3d repair_after_sculpturing;
   Connection3d inside_pieces, cavities;
   std::size_t exposed = 0;                      // cells that changed to bring points to the surface
+  std::size_t reseated = 0;                     // tent vertices moved to a smaller-area seat
   Fairing3d fairing;
   StarRepair3d final_repair;                    // only if something was left non-manifold
   std::vector<std::array<VertexId, 3>> faces;   // oriented outward, sorted
