@@ -95,13 +95,13 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     out.sculpture = sculpt_3d(st, wall);
     out.repair_after_sculpturing = repair_stars_3d(st);  // membranes without a legal choice
     if (stop_here(Stage3d::sculpturing)) return false;
+    timer.start("connecting");
     if (o.connect) {
-      timer.start("connecting");
       out.inside_pieces = connect_pieces_3d(st, 0);
       out.cavities = connect_pieces_3d(st, 1);
-      out.exposed = expose_buried_vertices(st);
     }
-    timer.start("connecting");
+    // Points on no surface triangle, and tents: whether or not the pieces were joined.
+    out.exposed = expose_buried_vertices(st);
     out.reseated = reseat_tent_vertices(st);
     if (stop_here(Stage3d::connecting) || !o.fairing) return true;
     timer.start("fairing");
