@@ -9,8 +9,31 @@ FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
   return fan_status(*s.dt, v, [&](TriangleId t) { return s.on_surface(t); }, scratch);
 }
 
+std::vector<FanStatus> fan_statuses(const FlatDt3& dt, std::span<const TriangleId> triangles) {
+  const VertexId n = dt.num_vertices();
+  std::vector<std::uint32_t> begin(std::size_t(n) + 1, 0);
+  for (TriangleId t : triangles)
+    for (VertexId v : dt.tri_v[t]) begin[v + 1] += 2;
+  for (VertexId v = 0; v < n; ++v) begin[v + 1] += begin[v];
+  std::vector<std::array<VertexId, 2>> links(begin[n]);
+  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (TriangleId t : triangles) {
+    const auto& v = dt.tri_v[t];
+    for (int k = 0; k < 3; ++k) {
+      const VertexId x = v[(k + 1) % 3], y = v[(k + 2) % 3];
+      links[fill[v[k]]++] = {x, y};
+      links[fill[v[k]]++] = {y, x};
+    }
+  }
+  std::vector<FanStatus> out(n);
+  parallel_for_range(n, [&](std::size_t v) {
+    out[v] = link_fan_status(std::span(links.data() + begin[v], begin[v + 1] - begin[v]));
+  });
+  return out;
+}
+
 std::vector<VertexId> non_manifold_vertices(const LabelState3d& s) {
-  const auto status = fan_statuses(*s.dt, [&](TriangleId t) { return s.on_surface(t); });
+  const auto status = fan_statuses(*s.dt, surface_triangles(s));
   std::vector<VertexId> out;
   for (VertexId v = 0; v < status.size(); ++v)
     if (status[v] == FanStatus::non_manifold) out.push_back(v);

@@ -98,7 +98,10 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     return s.on_surface(t) || (wall[t] && !s.outside[c[0]] && !s.outside[c[1]]);
   };
   std::vector<std::uint8_t> interior(nc, 0);  // per inner component
-  const std::vector<FanStatus> thin = fan_statuses(dt, kept);
+  std::vector<TriangleId> kept_triangles;
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
+    if (kept(t)) kept_triangles.push_back(t);
+  const std::vector<FanStatus> thin = fan_statuses(dt, kept_triangles);
   for (VertexId v = 0; v < n; ++v) {
     if (thin[v] != FanStatus::one_fan) continue;
     for (CellId c : dt.cells_around(v))

@@ -48,17 +48,15 @@ FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
 FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
                              std::vector<std::array<VertexId, 2>>& scratch);
 
-// The fan status of every vertex for one triangle set, computed in parallel (each vertex on its
-// own, so the result does not depend on the schedule).
-template <class InSet>
-std::vector<FanStatus> fan_statuses(const FlatDt3& dt, InSet&& in_set) {
-  std::vector<FanStatus> out(dt.num_vertices());
-  parallel_for_range(out.size(), [&](std::size_t v) {
-    thread_local std::vector<std::array<VertexId, 2>> scratch;
-    out[v] = fan_status(dt, VertexId(v), in_set, scratch);
-  });
-  return out;
-}
+// The fan status of a vertex from its half-links (both directions of the edge opposite it in
+// each of its triangles); sorts them.
+FanStatus link_fan_status(std::span<std::array<VertexId, 2>> links);
+
+// The fan status of every vertex for one triangle set, given as its triangles (each once): the
+// half-links are gathered per vertex by a counting sort, then each vertex is checked on its own
+// in parallel (so the result does not depend on the schedule). Cheaper than asking every vertex
+// of the triangulation about its whole star.
+std::vector<FanStatus> fan_statuses(const FlatDt3& dt, std::span<const TriangleId> triangles);
 
 // The surface vertices whose surface triangles are not one closed fan, ascending.
 std::vector<VertexId> non_manifold_vertices(const LabelState3d& s);
@@ -90,6 +88,10 @@ FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
     links.push_back({x, y});
     links.push_back({y, x});
   });
+  return link_fan_status(links);
+}
+
+inline FanStatus link_fan_status(std::span<std::array<VertexId, 2>> links) {
   if (links.empty()) return FanStatus::none;
   std::sort(links.begin(), links.end());
   const std::size_t m = links.size();
