@@ -23,17 +23,17 @@ constexpr double kScale = double(1u << 31);  // λ² of the largest triangle
 struct Arc {
   std::uint32_t from, to;
   Capacity capacity;
-  std::uint32_t twin;  // index of the reverse arc in the input list
 };
 
 class CutGraph {
  public:
   explicit CutGraph(std::uint32_t nodes) : nodes_(nodes) {}
-  // u -> v with capacity c, and v -> u with capacity c_back, each the other's reverse.
+  void reserve(std::size_t pairs) { arcs_.reserve(2 * pairs); }
+  // u -> v with capacity c, and v -> u with capacity c_back, each the other's reverse (kept
+  // next to each other in the list).
   void add(std::uint32_t u, std::uint32_t v, Capacity c, Capacity c_back) {
-    const auto k = std::uint32_t(arcs_.size());
-    arcs_.push_back({u, v, c, k + 1});
-    arcs_.push_back({v, u, c_back, k});
+    arcs_.push_back({u, v, c});
+    arcs_.push_back({v, u, c_back});
   }
   // Max flow from s to t; returns the nodes reachable from s in the residual graph.
   std::vector<std::uint8_t> source_side(std::uint32_t s, std::uint32_t t, double& flow);
@@ -47,36 +47,33 @@ std::vector<std::uint8_t> CutGraph::source_side(std::uint32_t s, std::uint32_t t
   using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
                                                    boost::no_property, boost::no_property,
                                                    std::uint32_t, std::uint32_t>;
-  // Arcs sorted by tail (stable), so the graph's edge index is the position in `order`.
+  // Arcs placed by tail (a counting sort, stable), so the graph's edge index is the slot here;
+  // each pair of twins is placed together, so each knows the other's slot.
   const std::size_t m = arcs_.size();
-  std::vector<std::uint32_t> order(m), position(m);
-  {
-    std::vector<std::uint32_t> start(std::size_t(nodes_) + 1, 0);
-    for (const Arc& a : arcs_) ++start[a.from + 1];
-    for (std::uint32_t v = 0; v < nodes_; ++v) start[v + 1] += start[v];
-    for (std::uint32_t k = 0; k < m; ++k) order[start[arcs_[k].from]++] = k;
-  }
+  std::vector<std::uint32_t> fill(std::size_t(nodes_) + 1, 0);
+  for (const Arc& a : arcs_) ++fill[a.from + 1];
+  for (std::uint32_t v = 0; v < nodes_; ++v) fill[v + 1] += fill[v];
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(m);
-  for (std::uint32_t i = 0; i < m; ++i) {
-    ends[i] = {arcs_[order[i]].from, arcs_[order[i]].to};
-    position[order[i]] = i;
-  }
-  Graph g(boost::edges_are_sorted, ends.begin(), ends.end(), nodes_);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ends);
-  std::vector<Graph::edge_descriptor> descriptor(m);
-  for (auto e : boost::make_iterator_range(boost::edges(g))) descriptor[get(boost::edge_index, g, e)] = e;
   std::vector<Capacity> capacity(m);
-  std::vector<Graph::edge_descriptor> reverse(m);
-  for (std::uint32_t i = 0; i < m; ++i) {
-    const Arc& a = arcs_[order[i]];
-    capacity[i] = a.capacity;
-    reverse[i] = descriptor[position[a.twin]];
+  std::vector<std::uint32_t> twin(m);
+  for (std::size_t k = 0; k < m; k += 2) {
+    const Arc &a = arcs_[k], &b = arcs_[k + 1];
+    const std::uint32_t i = fill[a.from]++, j = fill[b.from]++;
+    ends[i] = {a.from, a.to}, ends[j] = {b.from, b.to};
+    capacity[i] = a.capacity, capacity[j] = b.capacity;
+    twin[i] = j, twin[j] = i;
   }
   // The input lists are not needed by the solver: free them before it runs (peak memory).
   std::vector<Arc>().swap(arcs_);
-  std::vector<std::uint32_t>().swap(order);
-  std::vector<std::uint32_t>().swap(position);
-  std::vector<Graph::edge_descriptor>().swap(descriptor);
+  std::vector<std::uint32_t>().swap(fill);
+  Graph g(boost::edges_are_sorted, ends.begin(), ends.end(), nodes_);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ends);
+  std::vector<Graph::edge_descriptor> reverse(m);
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    const std::uint32_t i = get(boost::edge_index, g, e);
+    reverse[i] = Graph::edge_descriptor(std::uint32_t(boost::target(e, g)), twin[i]);
+  }
+  std::vector<std::uint32_t>().swap(twin);
   std::vector<Capacity> residual(m);
   const auto edge_ix = get(boost::edge_index, g);
   const auto vertex_ix = get(boost::vertex_index, g);
@@ -211,13 +208,16 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
       const std::uint32_t infinite = nodes, source = nodes + 1, sink = nodes + 2;
       for (CellId c = 0; c < nc; ++c)
         if (dt.is_infinite(c)) node[c] = infinite;
-      CutGraph graph(nodes + 3);
       passes.clear();
       for (TriangleId t = 0; t < nt; ++t) {
         const auto& c = dt.tri_c[t];
-        if (wall[t] || !outside[c[0]] || !outside[c[1]] || node[c[0]] == kNone || node[c[1]] == kNone)
-          continue;
-        passes.push_back(t);
+        if (!wall[t] && outside[c[0]] && outside[c[1]] && node[c[0]] != kNone && node[c[1]] != kNone)
+          passes.push_back(t);
+      }
+      CutGraph graph(nodes + 3);
+      graph.reserve(passes.size() + 2 * terms.size() + 1);
+      for (TriangleId t : passes) {
+        const auto& c = dt.tri_c[t];
         graph.add(node[c[0]], node[c[1]], weight(t), weight(t));
       }
       for (const Term& t : terms) {
