@@ -164,22 +164,29 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
     const std::uint8_t here = !s.outside[tent];
     double best = 0;
     std::vector<CellId> best_cells;
+    std::vector<CellId> cells;
+    auto apply = [&](const std::vector<CellId>& move, bool on) {
+      s.outside[tent] = on ? here : !here;
+      for (CellId c : move) s.outside[c] = on ? !here : here;
+    };
     for_each_exposing_move(s, v, here, tent, [&](const std::vector<CellId>& move) {
-      std::vector<CellId> cells = move;
+      cells = move;
       cells.push_back(tent);
+      // The area first (cheap); the legality only of a move that would be the best so far.
       const double area_before = area_part(s, cells);
+      apply(move, true);
+      const double gain = area_before - area_part(s, cells);
+      apply(move, false);
+      if (gain <= best) return false;
       const long euler_before = euler_part(s, cells, scratch);
-      s.outside[tent] = here;
-      for (CellId c : move) s.outside[c] = !here;
+      apply(move, true);
       bool ok = surface_fan_status(s, v, scratch) == FanStatus::one_fan;
       for (CellId c : cells)
         for (VertexId w : dt.cell_v[c])
           ok = ok && (w == dt.infinite_vertex() || surface_fan_status(s, w, scratch) == FanStatus::one_fan);
       ok = ok && euler_part(s, cells, scratch) == euler_before;
-      const double gain = area_before - area_part(s, cells);
-      if (ok && gain > best) best = gain, best_cells = move;
-      s.outside[tent] = !here;
-      for (CellId c : move) s.outside[c] = here;
+      apply(move, false);
+      if (ok) best = gain, best_cells = move;
       return false;  // look at every move
     });
     if (best_cells.empty()) continue;
