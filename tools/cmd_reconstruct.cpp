@@ -92,6 +92,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
       rep["thesis_hole_cover"] = {{"rounds", r.thesis_cover.rounds},
                                   {"boundaries", r.thesis_cover.boundaries},
                                   {"potential_holes", r.thesis_cover.potential},
+                                  {"separating_by_strip_test", r.thesis_cover.closed_by_strip_test},
                                   {"holes_found", r.thesis_cover.holes},
                                   {"holes_covered", r.thesis_cover.covered},
                                   {"holes_twisted", r.thesis_cover.twisted},

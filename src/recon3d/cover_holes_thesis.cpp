@@ -45,6 +45,30 @@ std::vector<TriangleId> grow_disk(const FlatDt3& dt, const std::vector<EdgeId>& 
 }
 }  // namespace
 
+bool strip_crosses_loop(const FlatDt3& dt, std::span<const EdgeId> loop,
+                        const std::function<bool(TriangleId)>& in_hull) {
+  std::vector<TriangleId> sides;
+  for (TriangleId t : dt.triangles_around(loop.front()))
+    if (in_hull(t)) sides.push_back(t);
+  if (sides.size() != 2) return true;
+  const std::set<EdgeId> boundary(loop.begin(), loop.end());
+  std::set<TriangleId> seen{sides[0]};
+  std::vector<TriangleId> stack{sides[0]};
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    for (EdgeId e : dt.tri_e[t]) {
+      if (boundary.count(e)) continue;
+      for (TriangleId u : dt.triangles_around(e))
+        if (in_hull(u) && seen.insert(u).second) {
+          if (u == sides[1]) return true;
+          stack.push_back(u);
+        }
+    }
+  }
+  return false;
+}
+
 ThesisHoleCover cover_holes_thesis(const FlatDt3& dt, std::vector<std::uint8_t>& wall, int max_rounds) {
   ThesisHoleCover r;
   const TriangleId nt = dt.num_triangles();
@@ -122,6 +146,12 @@ ThesisHoleCover cover_holes_thesis(const FlatDt3& dt, std::vector<std::uint8_t>&
         for (TriangleId t : dt.triangles_around(e))
           if (surface(t)) ccs.insert(cc_of(t));
       if (ccs.size() == 1 && genus(*ccs.begin()) == 0) continue;
+      // Algorithm 11 for one CC of genus > 0: does the OCB separate the CC's hull?
+      if (ccs.size() == 1 &&
+          !strip_crosses_loop(dt, ocbs[b], [&, k = *ccs.begin()](TriangleId t) { return surface(t) && cc_of(t) == k; })) {
+        ++r.closed_by_strip_test;
+        continue;
+      }
       ++r.potential;
       // §5.6.2: a vertex on H(BC) next to the OCB and in no other OCB.
       bool hole = false;

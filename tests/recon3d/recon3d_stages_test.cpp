@@ -377,3 +377,64 @@ TEST(Recon3dStages, ATentAcrossAGapIsReseatedOnTheNearerSheet) {
 }
 
 }  // namespace ishape
+
+namespace ishape {
+
+// Algorithm 11's strip test on a torus's surface: the link of a vertex separates the surface (a
+// strip from one side never reaches the other); a ring around the tube does not.
+TEST(Recon3dStages, AStripCrossesALoopAroundTheTubeButNotAVertexLink) {
+  const int nu = 24, nv = 10;
+  std::vector<Point3> p;
+  std::uint64_t seed = 5;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = (i + 0.02 * synth::uniform01(seed)) * 2 * M_PI / nu;
+      const double v = (j + 0.02 * synth::uniform01(seed)) * 2 * M_PI / nv;
+      p.push_back({(1 + 0.3 * std::cos(v)) * std::cos(u), (1 + 0.3 * std::cos(v)) * std::sin(u), 0.3 * std::sin(v)});
+    }
+  const FlatDt3 dt = triangulate(p);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(dt, {}, timer);
+  MeshData m;
+  m.vertices = dt.points;
+  m.triangles = r.faces;
+  const MeshTopology topo = mesh_topology(m);
+  ASSERT_TRUE(topo.closed && topo.manifold);
+  ASSERT_EQ(topo.genus, 1);
+  std::set<std::array<VertexId, 3>> faces;
+  for (auto f : r.faces) std::sort(f.begin(), f.end()), faces.insert(f);
+  auto in_hull = [&](TriangleId t) { return faces.count(dt.tri_v[t]) > 0; };
+  auto id_of = [&](const Point3& q) {
+    for (VertexId w = 0; w < dt.num_vertices(); ++w)
+      if (dt.points[w].x == q.x && dt.points[w].y == q.y && dt.points[w].z == q.z) return w;
+    return kNone;
+  };
+  // The ring around the tube at u index 0.
+  std::vector<EdgeId> ring;
+  for (int j = 0; j < nv; ++j) {
+    const EdgeId e = find_edge(dt, id_of(p[j]), id_of(p[(j + 1) % nv]));
+    ASSERT_NE(e, kNone) << j;
+    bool on_surface = false;
+    for (TriangleId t : dt.triangles_around(e)) on_surface = on_surface || in_hull(t);
+    ASSERT_TRUE(on_surface) << j;
+    ring.push_back(e);
+  }
+  EXPECT_TRUE(strip_crosses_loop(dt, ring, in_hull));
+  // The link of a vertex of that ring: the edges opposite it in its surface triangles.
+  const VertexId v = id_of(p[3]);
+  std::vector<EdgeId> link;
+  for (const auto& f : faces) {
+    if (f[0] != v && f[1] != v && f[2] != v) continue;
+    VertexId a = kNone, b = kNone;
+    for (VertexId w : f)
+      if (w != v) (a == kNone ? a : b) = w;
+    link.push_back(find_edge(dt, a, b));
+  }
+  ASSERT_GE(link.size(), 3u);
+  EXPECT_FALSE(strip_crosses_loop(dt, link, in_hull));
+  // An edge without exactly two hull triangles gives no sides: counted as crossing.
+  const std::vector<EdgeId> lone{link.front()};
+  EXPECT_TRUE(strip_crosses_loop(dt, lone, [&](TriangleId t) { return in_hull(t) && false; }));
+}
+
+}  // namespace ishape

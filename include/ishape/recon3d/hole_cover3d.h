@@ -1,6 +1,7 @@
 // include/ishape/recon3d/hole_cover3d.h
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -55,8 +56,9 @@ namespace ishape {
 // the prototype read it: per round, flood from infinity; OC = deflated walls, CC = face-connected
 // non-outside cells; SE = edges shared by a deflated wall and a surface triangle; OC boundaries
 // (OCB) = vertex-connected components of SE's 2-core. An OCB is a potential hole when it touches
-// more than one CC, or one CC of genus > 0 (Algorithm 11's strip test is not applied: every such
-// OCB counts); it is a hole by the heuristic of §5.6.2 (a vertex on the surface or a deflated
+// more than one CC, or one CC of genus > 0 whose hull it does not separate (Algorithm 11: a
+// strip of hull triangles grown from one side of the OCB reaches its other side); it is a hole
+// by the heuristic of §5.6.2 (a vertex on the surface or a deflated
 // wall, joined to the OCB by a triangle's edge and in no other OCB). Its cover (Lemma 11) is the
 // disk grown smallest key first from the OCB inside H(V), V the vertices of the associated CCs,
 // from triangles with the outside on both sides; no disk: a twisted hole, reported. Rounds repeat
@@ -67,7 +69,16 @@ struct ThesisHoleCover {
   std::size_t rounds = 0;
   std::size_t boundaries = 0;     // OCBs seen, summed over rounds
   std::size_t potential = 0, holes = 0, covered = 0, twisted = 0;
+  std::size_t closed_by_strip_test = 0;  // one CC of genus > 0, but the OCB separates its hull
 };
+// Algorithm 11's test, on a triangle set H (`in_hull`, a CC's hull): whether a strip of H's
+// triangles grown from one side of the loop's first edge, never crossing the loop, reaches the
+// other side of that edge — the loop does not separate H, as a loop around a handle does not.
+// (The thesis' front of toggled edges is this flood.) True also when the first edge does not
+// have exactly two triangles of H: there are no sides to tell apart.
+bool strip_crosses_loop(const FlatDt3& dt, std::span<const EdgeId> loop,
+                        const std::function<bool(TriangleId)>& in_hull);
+
 ThesisHoleCover cover_holes_thesis(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
                                    int max_rounds = 6);
 
