@@ -12,24 +12,6 @@
 namespace ishape {
 
 namespace {
-// Disjoint sets with only a parent array (4 bytes per element: these sets are large).
-class CompactSets {
- public:
-  explicit CompactSets(std::size_t n) : parent_(n) {
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = std::uint32_t(i);
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
 
 int corner_of(const std::array<VertexId, 4>& cell, VertexId v) {
   for (int k = 0; k < 4; ++k)

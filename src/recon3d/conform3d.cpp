@@ -9,6 +9,7 @@
 #include <queue>
 
 #include "ishape/core/parallel.h"
+#include "ishape/core/union_find.h"
 #include "ishape/recon3d/connect_components3d.h"
 #include "ishape/recon3d/label_state3d.h"
 
@@ -16,26 +17,10 @@ namespace ishape {
 
 namespace {
 
-// Disjoint sets over the few cells of one star or ring.
-struct SmallSets {
-  std::vector<std::uint32_t> parent;
-  void reset(std::size_t n) {
-    parent.resize(n);
-    for (std::size_t i = 0; i < n; ++i) parent[i] = std::uint32_t(i);
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 struct Scratch {
   std::vector<CellId> cells;
-  SmallSets sets;
+  CompactSets sets;  // over the few cells of one star or ring
   std::vector<EdgeId> edges;
   std::vector<std::array<VertexId, 2>> links;
   std::vector<VertexId> link_vertices, required;
@@ -330,7 +315,7 @@ class Conformer {
   std::vector<std::uint8_t>& wall_;
   std::vector<std::uint8_t> outside_;
   ConformityFlags flags_;
-  SmallSets closed_;  // closed components: face-connected non-outside cells
+  CompactSets closed_;  // closed components: face-connected non-outside cells
   std::vector<CellId> touched_;
   Scratch scratch_;
 };
