@@ -41,18 +41,25 @@ long euler_part(const LabelState3d& s, const std::vector<CellId>& cells,
   return chi;
 }
 
-// Gives `cells` the label `to` if that brings `v` onto the surface, leaves every vertex of them
-// manifold and keeps the surface's topology (Euler characteristic); otherwise restores them.
-bool try_expose(LabelState3d& s, VertexId v, const std::vector<CellId>& cells, std::uint8_t to,
-                std::vector<std::array<VertexId, 2>>& scratch) {
+// After `cells` changed label: whether `v` and every vertex of them is one fan, and the Euler
+// characteristic of their part is still `euler_before` (the topology is kept).
+bool legal_change(const LabelState3d& s, VertexId v, const std::vector<CellId>& cells,
+                  long euler_before, std::vector<std::array<VertexId, 2>>& scratch) {
   const FlatDt3& dt = *s.dt;
-  const long before = euler_part(s, cells, scratch);
-  for (CellId c : cells) s.outside[c] = to;
   bool ok = surface_fan_status(s, v, scratch) == FanStatus::one_fan;
   for (CellId c : cells)
     for (VertexId w : dt.cell_v[c])
       ok = ok && (w == dt.infinite_vertex() || surface_fan_status(s, w, scratch) == FanStatus::one_fan);
-  ok = ok && euler_part(s, cells, scratch) == before;
+  return ok && euler_part(s, cells, scratch) == euler_before;
+}
+
+// Gives `cells` the label `to` if that brings `v` onto the surface, leaves every vertex of them
+// manifold and keeps the surface's topology (Euler characteristic); otherwise restores them.
+bool try_expose(LabelState3d& s, VertexId v, const std::vector<CellId>& cells, std::uint8_t to,
+                std::vector<std::array<VertexId, 2>>& scratch) {
+  const long before = euler_part(s, cells, scratch);
+  for (CellId c : cells) s.outside[c] = to;
+  const bool ok = legal_change(s, v, cells, before, scratch);
   if (!ok)
     for (CellId c : cells) s.outside[c] = !to;
   return ok;
@@ -105,12 +112,16 @@ double area_part(const LabelState3d& s, const std::vector<CellId>& cells) {
   return area;
 }
 
-// The cell whose three facets at v are v's only surface triangles, or kNone.
+// Surface triangles at v.
+std::uint32_t surface_triangles_at(const LabelState3d& s, VertexId v) {
+  std::uint32_t on = 0;
+  for_each_triangle_at(*s.dt, v, [&](TriangleId t) { on += s.on_surface(t); });
+  return on;
+}
+
+// For v on exactly three surface triangles: the cell whose three facets at v they are, or kNone.
 CellId tent_cell(const LabelState3d& s, VertexId v) {
   const FlatDt3& dt = *s.dt;
-  std::size_t on = 0;
-  for_each_triangle_at(dt, v, [&](TriangleId t) { on += s.on_surface(t); });
-  if (on != 3) return kNone;
   for (CellId c : dt.cells_around(v)) {
     if (dt.is_infinite(c)) continue;
     bool all = true;
@@ -180,11 +191,7 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
       if (gain <= best) return false;
       const long euler_before = euler_part(s, cells, scratch);
       apply(move, true);
-      bool ok = surface_fan_status(s, v, scratch) == FanStatus::one_fan;
-      for (CellId c : cells)
-        for (VertexId w : dt.cell_v[c])
-          ok = ok && (w == dt.infinite_vertex() || surface_fan_status(s, w, scratch) == FanStatus::one_fan);
-      ok = ok && euler_part(s, cells, scratch) == euler_before;
+      const bool ok = legal_change(s, v, cells, euler_before, scratch);
       apply(move, false);
       if (ok) best = gain, best_cells = move;
       return false;  // look at every move
@@ -196,10 +203,7 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
     best_cells.push_back(tent);
     for (CellId c : best_cells)
       for (VertexId w : dt.cell_v[c])
-        if (w != dt.infinite_vertex()) {
-          on[w] = 0;
-          for_each_triangle_at(dt, w, [&](TriangleId t) { on[w] += s.on_surface(t); });
-        }
+        if (w != dt.infinite_vertex()) on[w] = surface_triangles_at(s, w);
   }
   return reseated;
 }
