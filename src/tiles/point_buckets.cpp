@@ -27,17 +27,6 @@ Box3 bounding_box(std::span<const Point3> points) {
 }
 
 namespace {
-struct Cloud {  // nanoflann's dataset interface
-  std::span<const Point3> points;
-  std::size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t k) const {
-    return k == 0 ? points[i].x : k == 1 ? points[i].y : points[i].z;
-  }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, VertexId>;
-
 struct SubsetCloud {  // the same over a list of point ids
   std::span<const Point3> points;
   std::vector<VertexId> ids;
@@ -70,11 +59,119 @@ using SubsetKdTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud, 3, VertexId>;
 }  // namespace
 
+// The k-d tree over all points: nodes in preorder (the left child follows its parent), each with
+// the tight box of its points, split at the median of the box's widest axis down to leaves of at
+// most 16 points. Leaves keep their points' coordinates next to each other (cache-friendly scans).
 struct PointBuckets::Tree {
-  Cloud cloud;
-  KdTree index;
-  explicit Tree(std::span<const Point3> points)
-      : cloud{points}, index(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+  struct Node {
+    Box3 box;
+    std::uint32_t begin, end;  // range in ids / xyz
+    std::uint32_t right;       // index of the right child; 0 for a leaf
+  };
+  std::vector<Node> nodes;
+  std::vector<VertexId> ids;
+  std::vector<Point3> xyz;  // points[ids[i]]
+
+  explicit Tree(std::span<const Point3> points) {
+    ids.resize(points.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = VertexId(i);
+    nodes.reserve(2 * points.size() / 8 + 1);
+    if (!points.empty()) build(points, 0, std::uint32_t(points.size()));
+    xyz.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) xyz[i] = points[ids[i]];
+  }
+
+  std::uint32_t build(std::span<const Point3> points, std::uint32_t b, std::uint32_t e) {
+    const std::uint32_t at = std::uint32_t(nodes.size());
+    nodes.push_back({bounding_box_of(points, b, e), b, e, 0});
+    if (e - b <= 16) return at;
+    const Box3 box = nodes[at].box;
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (box.hi[k] - box.lo[k] > box.hi[axis] - box.lo[axis]) axis = k;
+    const std::uint32_t mid = b + (e - b) / 2;
+    auto coord = [&](VertexId v) { return axis == 0 ? points[v].x : axis == 1 ? points[v].y : points[v].z; };
+    std::nth_element(ids.begin() + b, ids.begin() + mid, ids.begin() + e, [&](VertexId u, VertexId v) {
+      const double cu = coord(u), cv = coord(v);
+      return cu < cv || (cu == cv && u < v);
+    });
+    build(points, b, mid);
+    const std::uint32_t right = build(points, mid, e);
+    nodes[at].right = right;
+    return at;
+  }
+
+  Box3 bounding_box_of(std::span<const Point3> points, std::uint32_t b, std::uint32_t e) const {
+    const double inf = std::numeric_limits<double>::infinity();
+    Box3 box{{inf, inf, inf}, {-inf, -inf, -inf}};
+    for (std::uint32_t i = b; i < e; ++i) {
+      const Point3& p = points[ids[i]];
+      box.lo[0] = std::min(box.lo[0], p.x), box.hi[0] = std::max(box.hi[0], p.x);
+      box.lo[1] = std::min(box.lo[1], p.y), box.hi[1] = std::max(box.hi[1], p.y);
+      box.lo[2] = std::min(box.lo[2], p.z), box.hi[2] = std::max(box.hi[2], p.z);
+    }
+    return box;
+  }
+
+  static double distance2(const Point3& p, const std::array<double, 3>& c) {
+    const double dx = p.x - c[0], dy = p.y - c[1], dz = p.z - c[2];
+    return dx * dx + dy * dy + dz * dz;
+  }
+
+  bool any_within(std::uint32_t at, const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
+                  void* f, const Box3* skip) const {
+    const Node& node = nodes[at];
+    if (box_distance2(node.box, c) >= r2 || (skip && skip->contains(node.box))) return false;
+    if (node.right == 0) {
+      for (std::uint32_t i = node.begin; i < node.end; ++i)
+        if (distance2(xyz[i], c) < r2 && !(skip && skip->contains(xyz[i])) && accept(f, ids[i])) return true;
+      return false;
+    }
+    return any_within(at + 1, c, r2, accept, f, skip) || any_within(node.right, c, r2, accept, f, skip);
+  }
+
+  // The k best so far, sorted by (squared distance, id).
+  struct Best {
+    std::size_t k, size = 0;
+    VertexId* ids;
+    double* d2;
+    double worst() const { return size < k ? std::numeric_limits<double>::infinity() : d2[size - 1]; }
+    void offer(double d, VertexId id) {
+      if (size == k && (d > d2[size - 1] || (d == d2[size - 1] && id > ids[size - 1]))) return;
+      std::size_t i = size < k ? size++ : size - 1;
+      for (; i > 0 && (d2[i - 1] > d || (d2[i - 1] == d && ids[i - 1] > id)); --i) d2[i] = d2[i - 1], ids[i] = ids[i - 1];
+      d2[i] = d, ids[i] = id;
+    }
+  };
+
+  struct Plane {  // n·(q − a) ≥ -margin
+    std::array<double, 3> a, n;
+    double margin;
+    bool below(const Point3& q) const {
+      return n[0] * (q.x - a[0]) + n[1] * (q.y - a[1]) + n[2] * (q.z - a[2]) < -margin;
+    }
+  };
+
+  void nearest(std::uint32_t at, const std::array<double, 3>& c, Best& best, const Box3* skip,
+               const Plane* plane) const {
+    const Node& node = nodes[at];
+    if ((skip && skip->contains(node.box)) || (plane && max_plane_value(node.box, plane->a, plane->n) < -plane->margin))
+      return;
+    if (node.right == 0) {
+      for (std::uint32_t i = node.begin; i < node.end; ++i) {
+        const double d = distance2(xyz[i], c);
+        if (d <= best.worst() && !(skip && skip->contains(xyz[i])) && !(plane && plane->below(xyz[i])))
+          best.offer(d, ids[i]);
+      }
+      return;
+    }
+    const std::uint32_t a = at + 1, b = node.right;
+    const double da = box_distance2(nodes[a].box, c), db = box_distance2(nodes[b].box, c);
+    const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
+    const double d_first = std::min(da, db), d_second = std::max(da, db);
+    if (d_first <= best.worst()) nearest(first, c, best, skip, plane);
+    if (d_second <= best.worst()) nearest(second, c, best, skip, plane);
+  }
 };
 
 PointBuckets::~PointBuckets() = default;
@@ -106,14 +203,26 @@ std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t
 }
 
 bool PointBuckets::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
-                                   void* f) const {
-  FirstAccepted result{r2, accept, f, nullptr};
-  tree_->index.findNeighbors(result, c.data(), nanoflann::SearchParams());
-  return result.found;
+                                   void* f, const Box3* skip) const {
+  return !tree_->nodes.empty() && tree_->any_within(0, c, r2, accept, f, skip);
 }
 
-std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2) const {
-  return tree_->index.knnSearch(c.data(), k, ids, d2);
+std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
+                                  const Box3* skip) const {
+  if (k == 0 || tree_->nodes.empty()) return 0;
+  Tree::Best best{k, 0, ids, d2};
+  tree_->nearest(0, c, best, skip, nullptr);
+  return best.size;
+}
+
+std::size_t PointBuckets::nearest_beyond(const std::array<double, 3>& c, const std::array<double, 3>& a,
+                                         const std::array<double, 3>& n, double margin, std::size_t k,
+                                         VertexId* ids, double* d2, const Box3* skip) const {
+  if (k == 0 || tree_->nodes.empty()) return 0;
+  Tree::Best best{k, 0, ids, d2};
+  const Tree::Plane plane{a, n, margin};
+  tree_->nearest(0, c, best, skip, &plane);
+  return best.size;
 }
 
 PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : points_(points) {

@@ -138,6 +138,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     }
     return false;
   };
+  // All points, less those in the halo box (all held): a large ball's search skips that part.
+  struct BeyondHalo {
+    const PointBuckets& buckets;
+    const Box3& halo;
+    std::size_t nearest(const Vec& c, std::size_t k, VertexId* ids, double* d2) const {
+      return buckets.nearest(c, k, ids, d2, &halo);
+    }
+  } beyond_halo{buckets, halo};
   auto note_missing = [&](VertexId v) {
     if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v);
   };
@@ -180,7 +188,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         if (inside_halo(b, global, shell_box)) {
           settled = !shell->any_within(b.center, r2, open_candidate) || nearest_first(*shell, b.center, r2, take);
         } else {
-          settled = !buckets.any_within(b.center, r2, open_candidate) || nearest_first(buckets, b.center, r2, take);
+          settled = !buckets.any_within(b.center, r2, open_candidate, &halo) ||
+                    nearest_first(beyond_halo, b.center, r2, take);
         }
       }
       if (!settled) {
@@ -250,13 +259,31 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     // plane, every point (which certifies the facet when there is none).
     const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     const double nn = std::sqrt(n2);
-    nearest_first(*shell, centre, std::numeric_limits<double>::infinity(), [&](VertexId q) {
+    auto until_none_better = [&](VertexId q) {
       const double rho = std::sqrt(consider(q));
       if (best == kNone || rho <= std::sqrt(r2)) return false;
       const double v = best_value * nn;
       return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
-    }, 64);
-    if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    nearest_first(*shell, centre, inf, until_none_better, 64);
+    if (best == kNone) {
+      // None beyond the plane in the shell: the same search among all points beyond the plane
+      // and outside the halo box (the k-d tree leaves out the nodes below the plane and in the
+      // halo box), and a scan of them all if the nearest ones are all held.
+      struct BeyondPlane {
+        const PointBuckets& buckets;
+        const Box3& halo;
+        Vec a, n;
+        double margin;
+        std::size_t nearest(const Vec& c, std::size_t k, VertexId* ids, double* d2) const {
+          return buckets.nearest_beyond(c, a, n, margin, k, ids, d2, &halo);
+        }
+      } beyond_plane{buckets, halo, {a.x, a.y, a.z}, n, margin};
+      // Unsettled with a candidate: the best of those 256, a sure violator if not the deepest.
+      if (!nearest_first(beyond_plane, centre, inf, until_none_better) && best == kNone)
+        buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
+    }
     if (best == kNone) return true;
     if (best_value == -std::numeric_limits<double>::infinity()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's

@@ -51,15 +51,24 @@ class PointBuckets {
   template <class F>
   void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f,
                        const Box3* skip = nullptr) const;
-  // The k points nearest to `center` (a k-d tree, nanoflann), nearest first, into ids and
-  // squared distances; returns how many (fewer than k only when there are fewer points).
-  // Thread-safe: tiles ask it concurrently.
-  std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
-  // Whether accept(id) holds for some point at squared distance below r2 from `center` (the same
-  // k-d tree, visiting only the part of it the ball meets; stops at the first such point).
+  // The k points nearest to `center`, nearest first (ties by id), into ids and squared
+  // distances, leaving out the points inside `skip` (closed) when given; returns how many (fewer
+  // than k only when there are fewer such points). A k-d tree whose nodes keep the tight box of
+  // their points, so a tile skips the whole part of it that lies in its halo box (points it
+  // holds) instead of visiting them one by one. Thread-safe: tiles ask it concurrently.
+  std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2,
+                      const Box3* skip = nullptr) const;
+  // As nearest, among the points q with n·(q − a) ≥ -margin (on or beyond a plane): the nodes
+  // wholly below the plane are left out.
+  std::size_t nearest_beyond(const std::array<double, 3>& center, const std::array<double, 3>& a,
+                             const std::array<double, 3>& n, double margin, std::size_t k, VertexId* ids, double* d2,
+                             const Box3* skip = nullptr) const;
+  // Whether accept(id) holds for some point outside `skip` at squared distance below r2 from
+  // `center` (the same k-d tree, visiting only the part of it the ball meets outside `skip`;
+  // stops at the first such point).
   template <class F>
-  bool any_within(const std::array<double, 3>& center, double r2, F&& accept) const {
-    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept);
+  bool any_within(const std::array<double, 3>& center, double r2, F&& accept, const Box3* skip = nullptr) const {
+    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept, skip);
   }
   // Calls f(id) for every point inside `b` (closed).
   template <class F>
@@ -68,7 +77,8 @@ class PointBuckets {
  private:
   template <class F>
   static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
-  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f) const;
+  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f,
+                       const Box3* skip) const;
   static double box_distance2(const Box3& b, const std::array<double, 3>& c);
   static double max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
   std::array<int, 3> cell_of(const std::array<double, 3>& p) const;

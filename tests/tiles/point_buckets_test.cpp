@@ -1,0 +1,107 @@
+// The point index the tiles fetch from, against brute force: nearest points with and without a
+// skipped box, on or beyond a plane, and "any point in this ball".
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "ishape/tiles/point_buckets.h"
+
+namespace ishape {
+namespace {
+
+using Vec = std::array<double, 3>;
+
+std::vector<Point3> cloud(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point3> p;
+  // A sphere's surface and some points inside, plus exact duplicates of coordinates along one
+  // axis (ties in the splits).
+  for (std::size_t i = 0; i < n; ++i) {
+    Point3 q{u(rng), u(rng), u(rng)};
+    if (i % 3 == 0) {
+      const double r = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z) + 1e-12;
+      q = {q.x / r, q.y / r, q.z / r};
+    }
+    if (i % 7 == 0) q.x = 0.25;
+    p.push_back(q);
+  }
+  return p;
+}
+
+double d2(const Point3& p, const Vec& c) {
+  return (p.x - c[0]) * (p.x - c[0]) + (p.y - c[1]) * (p.y - c[1]) + (p.z - c[2]) * (p.z - c[2]);
+}
+
+// The k nearest by brute force, (distance², id) order, among the points `keep` accepts.
+template <class Keep>
+std::vector<VertexId> brute_nearest(const std::vector<Point3>& p, const Vec& c, std::size_t k, Keep keep) {
+  std::vector<std::pair<double, VertexId>> all;
+  for (VertexId i = 0; i < p.size(); ++i)
+    if (keep(p[i])) all.push_back({d2(p[i], c), i});
+  std::sort(all.begin(), all.end());
+  std::vector<VertexId> ids;
+  for (std::size_t i = 0; i < std::min(k, all.size()); ++i) ids.push_back(all[i].second);
+  return ids;
+}
+
+TEST(PointBuckets, NearestWithASkippedBoxAndBeyondAPlaneMatchBruteForce) {
+  const std::vector<Point3> p = cloud(5000, 7);
+  const PointBuckets index(p);
+  const Box3 skip{{-0.3, -0.2, -0.4}, {0.25, 0.5, 0.1}};  // closed; x = 0.25 lies on its face
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int q = 0; q < 200; ++q) {
+    const Vec c{u(rng), u(rng), u(rng)};
+    const Vec a{u(rng) / 2, u(rng) / 2, u(rng) / 2}, n{u(rng), u(rng), u(rng)};
+    const double margin = q % 2 ? 1e-3 : 0;
+    for (std::size_t k : {1, 16, 256}) {
+      std::vector<VertexId> ids(k);
+      std::vector<double> dist(k);
+      ids.resize(index.nearest(c, k, ids.data(), dist.data()));
+      EXPECT_EQ(ids, brute_nearest(p, c, k, [](const Point3&) { return true; }));
+      ids.resize(k);
+      ids.resize(index.nearest(c, k, ids.data(), dist.data(), &skip));
+      EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) { return !skip.contains(x); }));
+      for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(dist[i], d2(p[ids[i]], c));
+      ids.resize(k);
+      ids.resize(index.nearest_beyond(c, a, n, margin, k, ids.data(), dist.data(), &skip));
+      EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) {
+                  return !skip.contains(x) &&
+                         n[0] * (x.x - a[0]) + n[1] * (x.y - a[1]) + n[2] * (x.z - a[2]) >= -margin;
+                }));
+    }
+  }
+}
+
+TEST(PointBuckets, AnyWithinSeesEveryAcceptedPointOutsideTheSkippedBox) {
+  const std::vector<Point3> p = cloud(3000, 3);
+  const PointBuckets index(p);
+  const Box3 skip{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  for (int q = 0; q < 300; ++q) {
+    const Vec c{u(rng), u(rng), u(rng)};
+    const double r2 = std::pow(std::abs(u(rng)) / 2, 2);
+    for (bool skipping : {false, true}) {
+      std::vector<VertexId> seen;
+      index.any_within(c, r2, [&](VertexId v) {
+        seen.push_back(v);
+        return false;
+      }, skipping ? &skip : nullptr);
+      std::sort(seen.begin(), seen.end());
+      std::vector<VertexId> expected;
+      for (VertexId v = 0; v < p.size(); ++v)
+        if (d2(p[v], c) < r2 && !(skipping && skip.contains(p[v]))) expected.push_back(v);
+      EXPECT_EQ(seen, expected);
+      // Stops at the first accepted point: true exactly when one exists.
+      const bool odd = index.any_within(c, r2, [](VertexId v) { return v % 2 == 1; }, skipping ? &skip : nullptr);
+      EXPECT_EQ(odd, std::any_of(expected.begin(), expected.end(), [](VertexId v) { return v % 2 == 1; }));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ishape
