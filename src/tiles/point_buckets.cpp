@@ -144,24 +144,13 @@ struct PointBuckets::Tree {
     }
   };
 
-  struct Plane {  // n·(q − a) ≥ -margin
-    std::array<double, 3> a, n;
-    double margin;
-    bool below(const Point3& q) const {
-      return n[0] * (q.x - a[0]) + n[1] * (q.y - a[1]) + n[2] * (q.z - a[2]) < -margin;
-    }
-  };
-
-  void nearest(std::uint32_t at, const std::array<double, 3>& c, Best& best, const Box3* skip,
-               const Plane* plane) const {
+  void nearest(std::uint32_t at, const std::array<double, 3>& c, Best& best, const Box3* skip) const {
     const Node& node = nodes[at];
-    if ((skip && skip->contains(node.box)) || (plane && max_plane_value(node.box, plane->a, plane->n) < -plane->margin))
-      return;
+    if (skip && skip->contains(node.box)) return;
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
         const double d = distance2(xyz[i], c);
-        if (d <= best.worst() && !(skip && skip->contains(xyz[i])) && !(plane && plane->below(xyz[i])))
-          best.offer(d, ids[i]);
+        if (d <= best.worst() && !(skip && skip->contains(xyz[i]))) best.offer(d, ids[i]);
       }
       return;
     }
@@ -169,8 +158,8 @@ struct PointBuckets::Tree {
     const double da = box_distance2(nodes[a].box, c), db = box_distance2(nodes[b].box, c);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= best.worst()) nearest(first, c, best, skip, plane);
-    if (d_second <= best.worst()) nearest(second, c, best, skip, plane);
+    if (d_first <= best.worst()) nearest(first, c, best, skip);
+    if (d_second <= best.worst()) nearest(second, c, best, skip);
   }
 };
 
@@ -211,17 +200,7 @@ std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k,
                                   const Box3* skip) const {
   if (k == 0 || tree_->nodes.empty()) return 0;
   Tree::Best best{k, 0, ids, d2};
-  tree_->nearest(0, c, best, skip, nullptr);
-  return best.size;
-}
-
-std::size_t PointBuckets::nearest_beyond(const std::array<double, 3>& c, const std::array<double, 3>& a,
-                                         const std::array<double, 3>& n, double margin, std::size_t k,
-                                         VertexId* ids, double* d2, const Box3* skip) const {
-  if (k == 0 || tree_->nodes.empty()) return 0;
-  Tree::Best best{k, 0, ids, d2};
-  const Tree::Plane plane{a, n, margin};
-  tree_->nearest(0, c, best, skip, &plane);
+  tree_->nearest(0, c, best, skip);
   return best.size;
 }
 

@@ -267,23 +267,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     };
     const double inf = std::numeric_limits<double>::infinity();
     nearest_first(*shell, centre, inf, until_none_better, 64);
-    if (best == kNone) {
-      // None beyond the plane in the shell: the same search among all points beyond the plane
-      // and outside the halo box (the k-d tree leaves out the nodes below the plane and in the
-      // halo box), and a scan of them all if the nearest ones are all held.
-      struct BeyondPlane {
-        const PointBuckets& buckets;
-        const Box3& halo;
-        Vec a, n;
-        double margin;
-        std::size_t nearest(const Vec& c, std::size_t k, VertexId* ids, double* d2) const {
-          return buckets.nearest_beyond(c, a, n, margin, k, ids, d2, &halo);
-        }
-      } beyond_plane{buckets, halo, {a.x, a.y, a.z}, n, margin};
-      // Unsettled with a candidate: the best of those 256, a sure violator if not the deepest.
-      if (!nearest_first(beyond_plane, centre, inf, until_none_better) && best == kNone)
-        buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
-    }
+    if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
     if (best == kNone) return true;
     if (best_value == -std::numeric_limits<double>::infinity()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's

@@ -1,5 +1,5 @@
 // The point index the tiles fetch from, against brute force: nearest points with and without a
-// skipped box, on or beyond a plane, and "any point in this ball".
+// skipped box, and "any point in this ball".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +47,7 @@ std::vector<VertexId> brute_nearest(const std::vector<Point3>& p, const Vec& c, 
   return ids;
 }
 
-TEST(PointBuckets, NearestWithASkippedBoxAndBeyondAPlaneMatchBruteForce) {
+TEST(PointBuckets, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
   const std::vector<Point3> p = cloud(5000, 7);
   const PointBuckets index(p);
   const Box3 skip{{-0.3, -0.2, -0.4}, {0.25, 0.5, 0.1}};  // closed; x = 0.25 lies on its face
@@ -55,8 +55,6 @@ TEST(PointBuckets, NearestWithASkippedBoxAndBeyondAPlaneMatchBruteForce) {
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   for (int q = 0; q < 200; ++q) {
     const Vec c{u(rng), u(rng), u(rng)};
-    const Vec a{u(rng) / 2, u(rng) / 2, u(rng) / 2}, n{u(rng), u(rng), u(rng)};
-    const double margin = q % 2 ? 1e-3 : 0;
     for (std::size_t k : {1, 16, 256}) {
       std::vector<VertexId> ids(k);
       std::vector<double> dist(k);
@@ -66,12 +64,6 @@ TEST(PointBuckets, NearestWithASkippedBoxAndBeyondAPlaneMatchBruteForce) {
       ids.resize(index.nearest(c, k, ids.data(), dist.data(), &skip));
       EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) { return !skip.contains(x); }));
       for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(dist[i], d2(p[ids[i]], c));
-      ids.resize(k);
-      ids.resize(index.nearest_beyond(c, a, n, margin, k, ids.data(), dist.data(), &skip));
-      EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) {
-                  return !skip.contains(x) &&
-                         n[0] * (x.x - a[0]) + n[1] * (x.y - a[1]) + n[2] * (x.z - a[2]) >= -margin;
-                }));
     }
   }
 }

@@ -58,11 +58,6 @@ class PointBuckets {
   // holds) instead of visiting them one by one. Thread-safe: tiles ask it concurrently.
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2,
                       const Box3* skip = nullptr) const;
-  // As nearest, among the points q with n·(q − a) ≥ -margin (on or beyond a plane): the nodes
-  // wholly below the plane are left out.
-  std::size_t nearest_beyond(const std::array<double, 3>& center, const std::array<double, 3>& a,
-                             const std::array<double, 3>& n, double margin, std::size_t k, VertexId* ids, double* d2,
-                             const Box3* skip = nullptr) const;
   // Whether accept(id) holds for some point outside `skip` at squared distance below r2 from
   // `center` (the same k-d tree, visiting only the part of it the ball meets outside `skip`;
   // stops at the first such point).
