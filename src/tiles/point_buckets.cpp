@@ -44,13 +44,13 @@ struct FirstAccepted {
   double r2;
   bool (*accept)(void*, VertexId);
   void* f;
-  const std::vector<VertexId>* ids;  // tree index -> point id; null: the same
+  const std::vector<VertexId>* ids;  // tree index -> point id
   bool found = false;
   std::size_t size() const { return found; }
   bool full() const { return found; }
   double worstDist() const { return r2; }
   bool addPoint(double, VertexId i) {
-    found = accept(f, ids ? (*ids)[i] : i);
+    found = accept(f, (*ids)[i]);
     return !found;
   }
 };

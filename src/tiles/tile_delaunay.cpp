@@ -259,14 +259,12 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     // plane, every point (which certifies the facet when there is none).
     const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     const double nn = std::sqrt(n2);
-    auto until_none_better = [&](VertexId q) {
+    nearest_first(*shell, centre, std::numeric_limits<double>::infinity(), [&](VertexId q) {
       const double rho = std::sqrt(consider(q));
       if (best == kNone || rho <= std::sqrt(r2)) return false;
       const double v = best_value * nn;
       return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
-    };
-    const double inf = std::numeric_limits<double>::infinity();
-    nearest_first(*shell, centre, inf, until_none_better, 64);
+    }, 64);
     if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
     if (best == kNone) return true;
     if (best_value == -std::numeric_limits<double>::infinity()) {
