@@ -31,6 +31,7 @@ add_library(ishape_core
   src/core/atomic_file.cpp
   src/core/canonical_points.cpp
   src/core/huge_pages.cpp
+  src/core/max_flow.cpp
   src/core/process_info.cpp
   src/core/stage_timer.cpp)
 target_include_directories(ishape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -75,8 +76,7 @@ add_library(ishape_recon2d
   src/recon2d/reconstruct2d.cpp)
 target_link_libraries(ishape_recon2d PUBLIC ishape_delaunay)
 
-# --- recon3d: the surface stages on flat arrays (Boost's header-only max-flow for the hole cover) -
-find_package(Boost REQUIRED)
+# --- recon3d: the surface stages on flat arrays -------------------------------------------------
 add_library(ishape_recon3d
   src/recon3d/label_state3d.cpp
   src/recon3d/edge_walk.cpp
@@ -92,7 +92,7 @@ add_library(ishape_recon3d
   src/recon3d/fair3d.cpp
   src/recon3d/extract_surface.cpp
   src/recon3d/reconstruct3d.cpp)
-target_link_libraries(ishape_recon3d PUBLIC ishape_bc PRIVATE Boost::headers)
+target_link_libraries(ishape_recon3d PUBLIC ishape_bc)
 
 # --- tiles: certified tile triangulations and the exact tiled BC0 (nanoflann for the halo estimate)
 add_library(ishape_tiles

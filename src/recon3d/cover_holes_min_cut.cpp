@@ -1,14 +1,10 @@
-// The minimum-cut hull-hole cover (ALGORITHMS.md §3.9). Boost's Boykov–Kolmogorov max-flow on a
-// compressed sparse row graph; the cover is read from our own residual search, not from the
-// solver's trees, because the set reachable from the source in the residual graph is the same for
-// every maximum flow (so the cover is a function of the input alone).
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-#include <boost/range/iterator_range.hpp>
-
+// The minimum-cut hull-hole cover (ALGORITHMS.md §3.9). The cover is read from the set reachable
+// from the source in the residual graph, which is the same for every maximum flow (so the cover
+// is a function of the input alone, whatever paths the solver finds first).
 #include <algorithm>
 #include <cmath>
 
+#include "ishape/core/max_flow.h"
 #include "ishape/recon3d/edge_walk.h"
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/label_state3d.h"
@@ -16,87 +12,9 @@
 namespace ishape {
 
 namespace {
-using Capacity = long long;
+using Capacity = MaxFlow::Capacity;
 constexpr Capacity kInfinite = Capacity(1) << 60;
 constexpr double kScale = double(1u << 31);  // λ² of the largest triangle
-
-struct Arc {
-  std::uint32_t from, to;
-  Capacity capacity;
-};
-
-class CutGraph {
- public:
-  explicit CutGraph(std::uint32_t nodes) : nodes_(nodes) {}
-  void reserve(std::size_t pairs) { arcs_.reserve(2 * pairs); }
-  // u -> v with capacity c, and v -> u with capacity c_back, each the other's reverse (kept
-  // next to each other in the list).
-  void add(std::uint32_t u, std::uint32_t v, Capacity c, Capacity c_back) {
-    arcs_.push_back({u, v, c});
-    arcs_.push_back({v, u, c_back});
-  }
-  // Max flow from s to t; returns the nodes reachable from s in the residual graph.
-  std::vector<std::uint8_t> source_side(std::uint32_t s, std::uint32_t t, double& flow);
-
- private:
-  std::uint32_t nodes_;
-  std::vector<Arc> arcs_;
-};
-
-std::vector<std::uint8_t> CutGraph::source_side(std::uint32_t s, std::uint32_t t, double& flow) {
-  using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
-                                                   boost::no_property, boost::no_property,
-                                                   std::uint32_t, std::uint32_t>;
-  // Arcs placed by tail (a counting sort, stable), so the graph's edge index is the slot here;
-  // each pair of twins is placed together, so each knows the other's slot.
-  const std::size_t m = arcs_.size();
-  std::vector<std::uint32_t> fill(std::size_t(nodes_) + 1, 0);
-  for (const Arc& a : arcs_) ++fill[a.from + 1];
-  for (std::uint32_t v = 0; v < nodes_; ++v) fill[v + 1] += fill[v];
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ends(m);
-  std::vector<Capacity> capacity(m);
-  std::vector<std::uint32_t> twin(m);
-  for (std::size_t k = 0; k < m; k += 2) {
-    const Arc &a = arcs_[k], &b = arcs_[k + 1];
-    const std::uint32_t i = fill[a.from]++, j = fill[b.from]++;
-    ends[i] = {a.from, a.to}, ends[j] = {b.from, b.to};
-    capacity[i] = a.capacity, capacity[j] = b.capacity;
-    twin[i] = j, twin[j] = i;
-  }
-  // The input lists are not needed by the solver: free them before it runs (peak memory).
-  std::vector<Arc>().swap(arcs_);
-  std::vector<std::uint32_t>().swap(fill);
-  Graph g(boost::edges_are_sorted, ends.begin(), ends.end(), nodes_);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(ends);
-  std::vector<Graph::edge_descriptor> reverse(m);
-  for (auto e : boost::make_iterator_range(boost::edges(g))) {
-    const std::uint32_t i = get(boost::edge_index, g, e);
-    reverse[i] = Graph::edge_descriptor(std::uint32_t(boost::target(e, g)), twin[i]);
-  }
-  std::vector<std::uint32_t>().swap(twin);
-  std::vector<Capacity> residual(m);
-  const auto edge_ix = get(boost::edge_index, g);
-  const auto vertex_ix = get(boost::vertex_index, g);
-  std::vector<boost::default_color_type> color(nodes_);
-  flow = double(boost::boykov_kolmogorov_max_flow(
-      g, boost::make_iterator_property_map(capacity.begin(), edge_ix),
-      boost::make_iterator_property_map(residual.begin(), edge_ix),
-      boost::make_iterator_property_map(reverse.begin(), edge_ix),
-      boost::make_iterator_property_map(color.begin(), vertex_ix), vertex_ix, s, t));
-  // Our own search over residual arcs from s.
-  std::vector<std::uint8_t> reached(nodes_, 0);
-  std::vector<std::uint32_t> stack{s};
-  reached[s] = 1;
-  while (!stack.empty()) {
-    const std::uint32_t u = stack.back();
-    stack.pop_back();
-    for (auto e : boost::make_iterator_range(boost::out_edges(u, g))) {
-      const std::uint32_t v = std::uint32_t(boost::target(e, g));
-      if (!reached[v] && residual[get(edge_ix, e)] > 0) reached[v] = 1, stack.push_back(v);
-    }
-  }
-  return reached;
-}
 
 CellId cell_other(const FlatDt3& dt, TriangleId t, CellId c) {
   return dt.tri_c[t][0] == c ? dt.tri_c[t][1] : dt.tri_c[t][0];
@@ -201,11 +119,11 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     for (;;) {
       if (radius != kNone) ball_around(dt, wall, outside, terms, radius, hops);
       auto in_ball = [&](CellId c) { return radius == kNone || hops[c] != kNone; };
-      // Nodes: the ball's finite cells in id order, then one for the infinite cells, source, sink.
+      // Nodes: the ball's finite cells in id order, then one for the infinite cells.
       nodes = 0;
       for (CellId c = 0; c < nc; ++c)
         node[c] = outside[c] && !dt.is_infinite(c) && in_ball(c) ? nodes++ : kNone;
-      const std::uint32_t infinite = nodes, source = nodes + 1, sink = nodes + 2;
+      const std::uint32_t infinite = nodes;
       for (CellId c = 0; c < nc; ++c)
         if (dt.is_infinite(c)) node[c] = infinite;
       passes.clear();
@@ -214,23 +132,23 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
         if (!wall[t] && outside[c[0]] && outside[c[1]] && node[c[0]] != kNone && node[c[1]] != kNone)
           passes.push_back(t);
       }
-      CutGraph graph(nodes + 3);
-      graph.reserve(passes.size() + 2 * terms.size() + 1);
+      MaxFlow graph(nodes + 1);
+      graph.reserve_edges(passes.size());
       for (TriangleId t : passes) {
         const auto& c = dt.tri_c[t];
-        graph.add(node[c[0]], node[c[1]], weight(t), weight(t));
+        graph.add_edge(node[c[0]], node[c[1]], weight(t), weight(t));
       }
       for (const Term& t : terms) {
-        graph.add(source, node[t.deep], t.capacity, 0);
-        if (t.shallow != kNone) graph.add(node[t.shallow], sink, t.capacity, 0);
+        graph.add_terminal(node[t.deep], t.capacity, 0);
+        if (t.shallow != kNone) graph.add_terminal(node[t.shallow], 0, t.capacity);
       }
-      graph.add(infinite, sink, kInfinite, 0);
+      graph.add_terminal(infinite, 0, kInfinite);
       if (radius != kNone)
         for (CellId c = 0; c < nc; ++c)
           if (hops[c] == radius && node[c] != kNone && node[c] != infinite)
-            graph.add(node[c], sink, kInfinite, 0);
-      double flow = 0;
-      reached = graph.source_side(source, sink, flow);
+            graph.add_terminal(node[c], 0, kInfinite);
+      const double flow = double(graph.solve());
+      reached = graph.source_side();
       info.flow = flow / kScale;
       if (radius == kNone) break;
       bool near_rim = false;
