@@ -192,6 +192,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     }
   };
   for (CellId q = 0; q < nc; ++q) push_cell(q);
+  std::vector<std::uint32_t> pushed_at(nc, 0);
+  std::uint32_t stamp = 0;
   while (!heap.empty()) {
     const auto [p, q, a] = heap.top();
     heap.pop();
@@ -204,8 +206,12 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     label[q] = a;
     if (a == kOutside) s.outside[q] = 1, ++r.moved_outside;
     else ++r.moved_inside;
+    // Priorities that can change: the bubble cells sharing a vertex with q (each once; a cell
+    // around two or three of q's vertices would otherwise be pushed that many times).
+    ++stamp;
     for (VertexId v : dt.cell_v[q])
-      for (CellId c : dt.cells_around(v)) push_cell(c);
+      for (CellId c : dt.cells_around(v))
+        if (label[c] == kBubble && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
   }
 
   // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.
