@@ -151,54 +151,37 @@ void MaxFlow::grow_and_augment() {
 
 void MaxFlow::augment(std::uint32_t bridge) {
   const std::uint32_t s_end = tail(bridge), t_end = head_[bridge];
-  // Bottleneck: along the S tree from s_end up to the source, the bridge, down the T tree.
+  // Bottleneck along the S tree from s_end up to the source, the bridge, and down the T tree to
+  // the sink; the tree arcs are noted on the way, so the update does not walk the trees again.
   Capacity f = residual_[bridge];
-  for (std::uint32_t v = s_end;;) {
-    const std::uint32_t p = parent_[v];
-    if (p == kTerminal) {
-      f = std::min(f, terminal_[v]);
-      break;
-    }
+  path_.clear();
+  std::uint32_t s_root = s_end, t_root = t_end;
+  for (std::uint32_t p; (p = parent_[s_root]) != kTerminal; s_root = head_[p]) {
     f = std::min(f, residual_[sister_[p]]);  // parent -> v
-    v = head_[p];
+    path_.push_back(s_root), path_.push_back(p);
   }
-  for (std::uint32_t v = t_end;;) {
-    const std::uint32_t p = parent_[v];
-    if (p == kTerminal) {
-      f = std::min(f, -terminal_[v]);
-      break;
-    }
+  f = std::min(f, terminal_[s_root]);
+  const std::size_t s_part = path_.size();
+  for (std::uint32_t p; (p = parent_[t_root]) != kTerminal; t_root = head_[p]) {
     f = std::min(f, residual_[p]);  // v -> parent
-    v = head_[p];
+    path_.push_back(t_root), path_.push_back(p);
   }
+  f = std::min(f, -terminal_[t_root]);
+  // Push f; a node whose tree arc (or terminal arc) saturates becomes an orphan.
   residual_[bridge] -= f;
   residual_[sister_[bridge]] += f;
-  for (std::uint32_t v = s_end;;) {
-    const std::uint32_t p = parent_[v];
-    if (p == kTerminal) {
-      terminal_[v] -= f;
-      if (terminal_[v] == 0) make_orphan(v);
-      break;
-    }
-    const std::uint32_t next = head_[p];
+  for (std::size_t k = 0; k < s_part; k += 2) {
+    const std::uint32_t v = path_[k], p = path_[k + 1];
     residual_[p] += f;
-    residual_[sister_[p]] -= f;
-    if (residual_[sister_[p]] == 0) make_orphan(v);
-    v = next;
+    if ((residual_[sister_[p]] -= f) == 0) make_orphan(v);
   }
-  for (std::uint32_t v = t_end;;) {
-    const std::uint32_t p = parent_[v];
-    if (p == kTerminal) {
-      terminal_[v] += f;
-      if (terminal_[v] == 0) make_orphan(v);
-      break;
-    }
-    const std::uint32_t next = head_[p];
+  if ((terminal_[s_root] -= f) == 0) make_orphan(s_root);
+  for (std::size_t k = s_part; k < path_.size(); k += 2) {
+    const std::uint32_t v = path_[k], p = path_[k + 1];
     residual_[sister_[p]] += f;
-    residual_[p] -= f;
-    if (residual_[p] == 0) make_orphan(v);
-    v = next;
+    if ((residual_[p] -= f) == 0) make_orphan(v);
   }
+  if ((terminal_[t_root] += f) == 0) make_orphan(t_root);
   flow_ += f;
 }
 

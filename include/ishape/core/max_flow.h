@@ -58,7 +58,7 @@ class MaxFlow {
   std::vector<std::uint32_t> parent_, next_, stamp_, dist_;
   std::vector<std::uint8_t> in_sink_tree_;
   std::uint32_t active_head_, active_tail_;
-  std::vector<std::uint32_t> orphans_;
+  std::vector<std::uint32_t> orphans_, path_;
   std::size_t orphan_read_ = 0;
   std::uint32_t time_ = 0;
 };
