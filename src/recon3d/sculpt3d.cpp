@@ -145,8 +145,11 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   // component a's boundary exactly when some of them are in a and some are not.
   auto vertex_on_boundary = [&](VertexId v, int a) {
     bool in = false, out = false;
-    for (CellId c : dt.cells_around(v)) (label[c] == a ? in : out) = true;
-    return in && out;
+    for (CellId c : dt.cells_around(v)) {
+      (label[c] == a ? in : out) = true;
+      if (in && out) return true;
+    }
+    return false;
   };
   auto edge_on_boundary = [&](VertexId x, VertexId y, int a) {
     bool in = false, out = false;
@@ -154,8 +157,9 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
       const auto& v = dt.cell_v[c];
       if (v[0] != y && v[1] != y && v[2] != y && v[3] != y) continue;
       (label[c] == a ? in : out) = true;
+      if (in && out) return true;
     }
-    return in && out;
+    return false;
   };
   // Priority of moving bubble cell q into component a: λ of its largest shared facet, or < 0.
   auto priority = [&](CellId q, int a) -> double {
@@ -193,6 +197,10 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   };
   for (CellId q = 0; q < nc; ++q) push_cell(q);
   std::vector<std::uint32_t> pushed_at(nc, 0);
+  // label[c] == kBubble as one bit a cell: the scans around each move read it for ~100 cells,
+  // and the bits stay in cache where the labels do not.
+  std::vector<bool> bubble(nc, false);
+  for (CellId c = 0; c < nc; ++c) bubble[c] = label[c] == kBubble;
   std::uint32_t stamp = 0;
   while (!heap.empty()) {
     const auto [p, q, a] = heap.top();
@@ -209,9 +217,10 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     // Priorities that can change: the bubble cells sharing a vertex with q (each once; a cell
     // around two or three of q's vertices would otherwise be pushed that many times).
     ++stamp;
+    bubble[q] = false;
     for (VertexId v : dt.cell_v[q])
       for (CellId c : dt.cells_around(v))
-        if (label[c] == kBubble && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
+        if (bubble[c] && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
   }
 
   // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.
