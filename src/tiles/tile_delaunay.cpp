@@ -57,6 +57,41 @@ bool inside_halo(const Ball& b, const Box3& global, const Box3& halo) {
 }
 }  // namespace
 
+namespace {
+// A byte per input point for one tile's certification, all 0 on arrival. Each thread keeps one
+// array for the tiles it runs (a fresh one per tile would cost O(points × tiles) over a run), and
+// the caller resets what it set; a call that does not (it threw) drops the array. A nested call
+// on the same thread (TBB may run another tile's task while one waits) gets its own.
+class PointMarks {
+ public:
+  explicit PointMarks(std::size_t n) {
+    if (busy_) {
+      own_.assign(n, 0);
+      return;
+    }
+    busy_ = borrowed_ = true;
+    if (shared_.size() != n) shared_.assign(n, 0);
+  }
+  ~PointMarks() {
+    if (!borrowed_) return;
+    busy_ = false;
+    if (!clean_) std::vector<std::uint8_t>().swap(shared_);
+  }
+  PointMarks(const PointMarks&) = delete;
+  PointMarks& operator=(const PointMarks&) = delete;
+  std::vector<std::uint8_t>& get() { return borrowed_ ? shared_ : own_; }
+  void set_clean() { clean_ = true; }
+
+ private:
+  static thread_local std::vector<std::uint8_t> shared_;
+  static thread_local bool busy_;
+  std::vector<std::uint8_t> own_;
+  bool borrowed_ = false, clean_ = false;
+};
+thread_local std::vector<std::uint8_t> PointMarks::shared_;
+thread_local bool PointMarks::busy_ = false;
+}  // namespace
+
 double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile) {
   constexpr std::size_t k = 9;  // the point itself and 8 neighbours
   if (owned.size() < k) return tile.diagonal();
@@ -91,9 +126,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // whose sphere holds one is not final, but needs no other point, since that insertion
   // destroys it (or, for a point on the sphere, it is tested again).
   enum : std::uint8_t { kNotHeld, kHalo, kOwned, kPending };
-  std::vector<std::uint8_t> mark(points.size(), kNotHeld);
-  auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
+  PointMarks marks(points.size());
+  std::vector<std::uint8_t>& mark = marks.get();
+  std::vector<VertexId> missing;
   std::vector<VertexId> local(owned.begin(), owned.end());  // every point held; the tail from `inserted` on is not in dt yet
+  auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
   for (VertexId v : owned) mark[v] = kOwned;
   Box3 halo;
   auto add_halo_box = [&] {
@@ -120,7 +157,6 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   GrowingDt3 dt;
   dt.insert(points, owned, /*needed=*/true);
   std::size_t inserted = owned.size();
-  std::vector<VertexId> missing;
 
   // Calls take(q) on the points nearest `center` within squared distance r2, nearest first,
   // until it returns true, widening the k-d tree search (16, 64, 256 points). True when that
@@ -309,6 +345,8 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   std::vector<Point3> p(local.size());
   out.owned.assign(local.size(), 0);
   for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]], out.owned[i] = mark[local[i]] == kOwned;
+  for (VertexId v : local) mark[v] = kNotHeld;  // every mark set is in `local` now
+  marks.set_clean();
   out.dt = dt.flatten(local, std::move(p));
   out.global = std::move(local);
   return out;
