@@ -18,7 +18,8 @@ namespace ishape::cli {
 namespace {
 struct ReconstructOptions {
   std::string input, output, bc0 = "local", holes = "cut", conforming = "auto", stop_after = "fairing";
-  bool keep_pieces = false, fairing = false;
+  std::string fairing = "strong";
+  bool keep_pieces = false;
   bool show_bc0 = false;
   CommonOptions common;
 };
@@ -41,7 +42,9 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                                                : Conforming::with_thesis_cover;
   options.stop_after = *stage_3d_from_name(o.stop_after);
   options.connect = !o.keep_pieces;
-  options.fairing = o.fairing;
+  options.fairing = o.fairing == "off"      ? Fairing::off
+                    : o.fairing == "thesis" ? Fairing::thesis
+                                            : Fairing::strong;
   const Reconstruction3d r = reconstruct_3d(dt, options, timer);
 
   timer.start("write");
@@ -125,7 +128,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     rep["cells_moved_to_expose_points"] = r.exposed;
     rep["tent_vertices_reseated"] = r.reseated;
     rep["fairing"] = o.fairing;
-    if (o.fairing)
+    if (o.fairing != "off")
       rep["fairing_flips"] = r.fairing.flips, rep["mean_curvature_before_fairing"] = r.fairing.mean_curvature_before,
       rep["mean_curvature_after_fairing"] = r.fairing.mean_curvature_after;
     rep["final_repair_flips"] = r.final_repair.group_flips;
@@ -235,9 +238,12 @@ Subcommand add_reconstruct(CLI::App& app) {
                   "inflating, sculpturing, connecting, fairing (default: all stages)")
       ->check(CLI::IsMember({"bc0", "conforming", "holes", "segmentation", "inflating", "sculpturing",
                              "connecting", "fairing"}));
-  sub->add_flag("--fairing", o->fairing,
-                "3D: mesh fairing by edge flips inside Delaunay tetrahedra (Algorithm 10); smoother, "
-                "but fewer of the sampled surface's own triangles");
+  sub->add_option("--fairing", o->fairing,
+                  "3D: mesh fairing by edge flips inside Delaunay tetrahedra (Algorithm 10): strong "
+                  "(default: a flip must at least halve the mean curvature of its six edges), thesis "
+                  "(any flip that lowers it: smoother, but fewer of the sampled surface's own "
+                  "triangles) or off")
+      ->check(CLI::IsMember({"strong", "thesis", "off"}));
   sub->add_flag("--keep-pieces", o->keep_pieces,
                 "3D: do not join separate pieces of the surface into one (for scenes of several "
                 "objects)");

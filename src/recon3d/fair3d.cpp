@@ -7,7 +7,7 @@
 namespace ishape {
 
 
-Fairing3d fair_3d(LabelState3d& s) {
+Fairing3d fair_3d(LabelState3d& s, double min_gain) {
   const FlatDt3& dt = *s.dt;
   Fairing3d r;
   r.mean_curvature_before = surface_mean_curvature(s);
@@ -67,8 +67,11 @@ Fairing3d fair_3d(LabelState3d& s) {
       if (!h) valid = false;
       else after += *h;
     }
+    // The gain first: the fan test of the four vertices is the costly part, and most candidate
+    // flips fail the gain.
+    valid = valid && after < before - 1e-12 * (1 + before) && after <= (1 - min_gain) * before;
     for (VertexId w : v) valid = valid && surface_fan_status(s, w, scratch) == FanStatus::one_fan;
-    if (!valid || !(after < before - 1e-12 * (1 + before))) {
+    if (!valid) {
       s.outside[q] = !s.outside[q];
       continue;
     }

@@ -103,9 +103,9 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     // Points on no surface triangle, and tents: whether or not the pieces were joined.
     out.exposed = expose_buried_vertices(st);
     out.reseated = reseat_tent_vertices(st);
-    if (stop_here(Stage3d::connecting) || !o.fairing) return true;
+    if (stop_here(Stage3d::connecting) || o.fairing == Fairing::off) return true;
     timer.start("fairing");
-    out.fairing = fair_3d(st);
+    out.fairing = fair_3d(st, o.fairing == Fairing::strong ? 0.5 : 0.0);
     return true;
   };
   const std::vector<std::uint8_t> segmented = s.outside;

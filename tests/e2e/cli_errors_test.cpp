@@ -126,7 +126,7 @@ TEST(CliErrors, ThreeDimensionalCommandsWork) {
   }
   for (const char* stage : {"bc0", "conforming", "holes", "segmentation", "inflating", "sculpturing", "connecting", "fairing"})
     EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --stop-after " + stage).code, 0) << stage;
-  EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --fairing").code, 0);
+  EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --fairing thesis").code, 0);
   for (const char* holes : {"thesis", "none"})
     EXPECT_EQ(run("reconstruct " + pts + " -o " + dir() + "/st.ply -q --holes " + holes).code, 0) << holes;
   // Conforming (Algorithm 12) on request: its counts in the report, still a closed manifold.

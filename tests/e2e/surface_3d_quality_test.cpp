@@ -34,8 +34,8 @@ struct Shortfall {
   double measured;
 };
 constexpr Shortfall kShortfalls[] = {
-    {"triceratops", "hausdorff", 0.0197},  // Advancing Front: 0.0287
-    {"triceratops", "recall", 0.434},      // of a 0.62 Delaunay ceiling (bar 0.85 x 0.62 = 0.53)
+    {"triceratops", "hausdorff", 0.0187},  // Advancing Front: 0.0286
+    {"triceratops", "recall", 0.441},      // of a 0.62 Delaunay ceiling (bar 0.85 x 0.62 = 0.52)
 };
 
 const Shortfall* shortfall(const std::string& label, const std::string& bar) {

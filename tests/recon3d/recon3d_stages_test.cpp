@@ -210,9 +210,17 @@ TEST(Recon3dStages, FairingLowersMeanCurvatureAndKeepsAManifold) {
   const FlatDt3 dt = delaunay_3d(canonicalize(p, 3).points, 1);
   StageTimer timer;
   Reconstruct3dOptions o;
+  o.fairing = Fairing::off;
   const Reconstruction3d plain = reconstruct_3d(dt, o, timer);
-  o.fairing = true;
+  o.fairing = Fairing::strong;  // only flips that at least halve their cell's Σ H_e
+  const Reconstruction3d strong = reconstruct_3d(dt, o, timer);
+  EXPECT_DOUBLE_EQ(strong.fairing.mean_curvature_before, plain.mean_curvature);
+  EXPECT_LE(strong.fairing.mean_curvature_after, strong.fairing.mean_curvature_before);
+  EXPECT_EQ(strong.non_manifold_vertices, 0u);
+  EXPECT_EQ(strong.off_surface.size(), plain.off_surface.size());
+  o.fairing = Fairing::thesis;
   const Reconstruction3d faired = reconstruct_3d(dt, o, timer);
+  EXPECT_GT(faired.fairing.flips, strong.fairing.flips);
   EXPECT_GT(faired.fairing.flips, 0u);
   EXPECT_LT(faired.fairing.mean_curvature_after, faired.fairing.mean_curvature_before);
   EXPECT_DOUBLE_EQ(faired.fairing.mean_curvature_before, plain.mean_curvature);

@@ -15,7 +15,8 @@ struct Fairing3d {
 // edge whose two surface triangles are faces of one finite cell with exactly two facets on the
 // surface, and whose opposite edge is not on the surface, flips (the cell changes side) when that
 // lowers Σ H_e over the cell's six edges and keeps its four vertices manifold. A work queue of
-// edges, in id order, then the edges of each flipped cell.
-Fairing3d fair_3d(LabelState3d& s);
+// edges, in id order, then the edges of each flipped cell. With min_gain > 0 a flip must lower
+// that sum by at least that share of it (0.5: to half or less); 0 is the thesis' rule.
+Fairing3d fair_3d(LabelState3d& s, double min_gain = 0);
 
 }  // namespace ishape

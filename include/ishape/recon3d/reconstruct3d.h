@@ -31,12 +31,16 @@ enum class HoleCover { min_cut, thesis, none };
 // needs it; the minimum cut does better without it (docs/decisions-3d-surface.md).
 enum class Conforming { with_thesis_cover, on, off };
 
+// Algorithm 10: flips that at least halve the local Σ H_e (default), any flip that lowers it
+// (the thesis' rule), or none (docs/decisions-3d-surface.md).
+enum class Fairing { strong, thesis, off };
+
 struct Reconstruct3dOptions {
   Bc0Kind bc0 = Bc0Kind::local;
   Conforming conforming = Conforming::with_thesis_cover;
   HoleCover holes = HoleCover::min_cut;
   Stage3d stop_after = Stage3d::fairing;
-  bool fairing = false;  // Algorithm 10; off by default (docs/decisions-3d-surface.md)
+  Fairing fairing = Fairing::strong;
   bool connect = true;   // join inside pieces and outside cavities (ditto)
   // BC0 computed elsewhere (the tiles), sorted triangle ids of `dt`; used instead of computing it.
   const std::vector<TriangleId>* given_bc0 = nullptr;
