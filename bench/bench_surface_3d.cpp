@@ -148,7 +148,7 @@ int speed(std::size_t n, int repeat) {
   std::printf("CGAL Delaunay_triangulation_3: %.3f s\nishape reconstruct (canonical + Delaunay + all "
               "stages): %.3f s, ratio %.2f (target <= 3)\n", b, o, o / b);
   for (const char* st : {"canonical", "delaunay", "bc0", "conforming", "holes", "segmentation", "inflating",
-                         "sculpturing", "connecting", "extract"})
+                         "sculpturing", "connecting", "fairing", "extract"})
     std::printf("  %-13s %.3f s  (%.2f of bare Delaunay)\n", st, med(ours, st), med(ours, st) / b);
   std::printf("faces %.0f, uninterpolated %.0f, peak %.0f bytes/point (CGAL alone %.0f)\n",
               med(ours, "faces"), med(ours, "uninterpolated"), double(ours[0].peak) / double(n),
