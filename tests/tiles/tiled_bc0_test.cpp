@@ -10,6 +10,7 @@
 #include "ishape/bc/local_bc0.h"
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/canonical_points.h"
+#include "ishape/core/errors.h"
 #include "ishape/io/read_mesh.h"
 #include "ishape/synth/curves2d.h"
 #include "ishape/synth/surface_sample.h"
@@ -167,6 +168,37 @@ TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
   std::sort(want.begin(), want.end()), want.erase(std::unique(want.begin(), want.end()), want.end());
   std::sort(got.begin(), got.end()), got.erase(std::unique(got.begin(), got.end()), got.end());
   EXPECT_EQ(got, want);
+}
+
+TEST(TileDelaunay, EachCallStartsFromCleanMarksAlsoAfterOneThatThrew) {
+  // The per-point marks are kept by the thread between tiles: a call after another point set,
+  // and after a call that threw half way (a coplanar set), must give the same tile.
+  std::uint64_t seed = 5;
+  std::vector<Point3> raw, flat_raw;
+  for (int i = 0; i < 1500; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  for (int i = 0; i < 1500; ++i) flat_raw.push_back({synth::uniform01(seed), synth::uniform01(seed), 0.0});
+  const std::vector<Point3> points = canonical(raw), flat = canonical(flat_raw);
+  ASSERT_EQ(points.size(), flat.size());  // the same size: the thread's array is reused as is
+  const PointBuckets buckets(points), flat_buckets(flat);
+  const Box3 tile{{0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}};
+  auto owned_in = [](std::span<const Point3> p, const Box3& b) {
+    std::vector<VertexId> owned;
+    for (VertexId v = 0; v < p.size(); ++v)
+      if (b.contains(p[v])) owned.push_back(v);
+    return owned;
+  };
+  const std::vector<VertexId> owned = owned_in(points, tile);
+  const TileDelaunay first = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
+  const Box3 flat_tile{{0.3, 0.3, -1}, {0.7, 0.7, 1}};
+  EXPECT_THROW(certified_tile_delaunay(flat, flat_buckets, flat_tile, owned_in(flat, flat_tile), 0.0), InputError);
+  const TileDelaunay again = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
+  const TileDelaunay third = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
+  for (const TileDelaunay* t : {&again, &third}) {
+    EXPECT_EQ(t->global, first.global);
+    EXPECT_EQ(t->owned, first.owned);
+    EXPECT_EQ(t->dt.cell_v, first.dt.cell_v);
+    EXPECT_EQ(t->rounds, first.rounds);
+  }
 }
 
 TEST(TiledBc0, SharedMeshesAndTheirSubsetsEqualOneTile) {
