@@ -181,8 +181,11 @@ TEST(Conform3d, ABeltAroundAVertexLeavesItIsolatedAndCapCellsFillItByTheSmallest
   EXPECT_GE(r.addable_cells, 1u);
   EXPECT_EQ(r.left, 0u);
   const std::vector<std::uint8_t> after = flood_outside(dt, wall);
-  for (CellId c = 0; c < dt.num_cells(); ++c)
-    if (before[c] && !after[c]) EXPECT_TRUE(has(c, north) || has(c, south)) << "filled a belt cell";
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (before[c] && !after[c]) {
+      EXPECT_TRUE(has(c, north) || has(c, south)) << "filled a belt cell";
+    }
+  }
   EXPECT_EQ(nonconforming_left(dt, wall), 0u);
 }
 
