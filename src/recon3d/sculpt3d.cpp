@@ -197,10 +197,6 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   };
   for (CellId q = 0; q < nc; ++q) push_cell(q);
   std::vector<std::uint32_t> pushed_at(nc, 0);
-  // label[c] == kBubble as one bit a cell: the scans around each move read it for ~100 cells,
-  // and the bits stay in cache where the labels do not.
-  std::vector<bool> bubble(nc, false);
-  for (CellId c = 0; c < nc; ++c) bubble[c] = label[c] == kBubble;
   std::uint32_t stamp = 0;
   while (!heap.empty()) {
     const auto [p, q, a] = heap.top();
@@ -217,10 +213,9 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     // Priorities that can change: the bubble cells sharing a vertex with q (each once; a cell
     // around two or three of q's vertices would otherwise be pushed that many times).
     ++stamp;
-    bubble[q] = false;
     for (VertexId v : dt.cell_v[q])
       for (CellId c : dt.cells_around(v))
-        if (bubble[c] && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
+        if (label[c] == kBubble && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
   }
 
   // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.

@@ -27,7 +27,7 @@ Box3 bounding_box(std::span<const Point3> points) {
 }
 
 namespace {
-struct SubsetCloud {  // the same over a list of point ids
+struct SubsetCloud {  // nanoflann's dataset interface over a list of point ids
   std::span<const Point3> points;
   std::vector<VertexId> ids;
   std::size_t kdtree_get_point_count() const { return ids.size(); }
