@@ -40,6 +40,7 @@ target_link_libraries(ishape_core PUBLIC TBB::tbb)
 add_library(ishape_io
   src/io/read_mesh.cpp
   src/io/read_points.cpp
+  src/io/read_points_external.cpp
   src/io/write_polygon.cpp
   src/io/write_mesh.cpp)
 target_link_libraries(ishape_io PUBLIC ishape_core)

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include "ishape/core/atomic_file.h"
@@ -37,8 +39,9 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
              throw CLI::ValidationError(e.what());
            }
          },
-         "tiled runs: keep at most half of this in tile triangulations, the rest in the store "
-         "(e.g. 2G, 512M)")
+         "read the input in two passes through sorted slabs on disk (never the raw input in "
+         "memory); tiled runs: keep at most half of this in tile triangulations, the rest in the "
+         "store (e.g. 2G, 512M)")
       ->type_name("SIZE");
 }
 
@@ -70,9 +73,31 @@ bool show_progress(const CommonOptions& opts) {
   return !opts.quiet && (opts.progress || isatty(STDERR_FILENO));
 }
 
-PointSet load_points(const std::string& path, StageTimer& timer) {
+PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common) {
   timer.start("read");
-  PointSet set = with_file(path, [&] { return read_points(path); });
+  if (common.memory_limit == 0) {
+    PointSet set = with_file(path, [&] { return read_points(path); });
+    timer.stop();
+    return set;
+  }
+  // Under a memory limit the raw input is never held: two passes, x slabs in the work directory
+  // (io/read_points.h), each slab about a sixteenth of the limit while it is sorted.
+  ExternalReadOptions options;
+  options.dir = common.work_dir;
+  options.slab_points = std::max<std::uint64_t>(1 << 16, common.memory_limit / 16 / sizeof(InputPoint));
+  options.buffer_bytes = std::min<std::uint64_t>(64 << 20, common.memory_limit / 16);
+  const auto begin = std::chrono::steady_clock::now();
+  auto last = begin;
+  if (show_progress(common))
+    options.progress = [&](int pass, std::uint64_t done) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(1)) return;
+      last = now;
+      const double s = std::chrono::duration<double>(now - begin).count();
+      std::fprintf(stderr, "ishape: reading, pass %d of 2: %llu points, %.0f MB in use, %.0f s\n", pass,
+                   static_cast<unsigned long long>(done), double(current_rss_bytes()) / 1e6, s);
+    };
+  PointSet set = with_file(path, [&] { return read_points_external(path, options); });
   timer.stop();
   return set;
 }

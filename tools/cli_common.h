@@ -66,8 +66,9 @@ auto with_file(const std::string& path, F&& f) {
   }
 }
 
-// Reads and canonicalizes `path`; the timer gets stage "read".
-PointSet load_points(const std::string& path, StageTimer& timer);
+// Reads and canonicalizes `path`; the timer gets stage "read". With --memory-limit, in two
+// streaming passes through slab files in the work directory (read_points_external): the same set.
+PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common);
 
 // Seconds per stage and their total, as a JSON object.
 nlohmann::json seconds_json(const StageTimer& timer);

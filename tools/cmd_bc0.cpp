@@ -121,7 +121,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
 int run_bc0(const Bc0Options& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
-  const PointSet points = load_points(o.input, timer);
+  const PointSet points = load_points(o.input, timer, o.common);
   if (points.dim == 2 && o.common.tile_size > 0)
     throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
   return points.dim == 2 ? run_bc0_2d(o, points, timer) : run_bc0_3d(o, points, timer);

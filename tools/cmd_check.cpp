@@ -45,7 +45,7 @@ int run_one(const CheckOptions& o, int threads, int order, double tile_size) {
   const ThreadLimit limit(threads);
   StageTimer timer;
   const auto begin = std::chrono::steady_clock::now();
-  PointSet points = load_points(o.input, timer);
+  PointSet points = load_points(o.input, timer, o.common);
   if (order > 0) {
     std::vector<Point3> p = points.points;
     synth::shuffle(p, std::uint64_t(order));

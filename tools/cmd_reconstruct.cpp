@@ -158,7 +158,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
 int run_reconstruct(const ReconstructOptions& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
-  const PointSet points = load_points(o.input, timer);
+  const PointSet points = load_points(o.input, timer, o.common);
   if (points.dim == 2 && o.common.tile_size > 0)
     throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
   if (points.dim == 3) return run_reconstruct_3d(o, points, timer);

@@ -127,11 +127,44 @@ void parse_numbers(std::string_view line, std::vector<double>& out, std::size_t 
   }
 }
 
+// Where a reader puts the vertices: into a vector (read_mesh_file) or, block by block, into a
+// sink (stream_point_file), so a streamed file never has all its points in memory.
+class VertexOut {
+ public:
+  VertexOut(std::vector<Point3>* all, const PointBlockSink* sink) : all_(all), sink_(sink) {
+    if (sink_) buf_.reserve(kBlock);
+  }
+  void reserve(std::uint64_t n) {
+    if (all_) all_->reserve(std::size_t(n));
+  }
+  void add(const Point3& p) {
+    ++count_;
+    if (all_) {
+      all_->push_back(p);
+      return;
+    }
+    buf_.push_back(p);
+    if (buf_.size() == kBlock) flush();
+  }
+  std::uint64_t count() const { return count_; }
+  void flush() {
+    if (sink_ && !buf_.empty()) (*sink_)(std::span<const Point3>(buf_));
+    buf_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 1 << 16;
+  std::vector<Point3>* all_;
+  const PointBlockSink* sink_;
+  std::vector<Point3> buf_;
+  std::uint64_t count_ = 0;
+};
+
 // Adds a polygon's fan triangulation, checking its indices.
-void add_polygon(MeshData& m, const std::vector<std::int64_t>& corners, std::size_t line) {
+void add_polygon(MeshData& m, const VertexOut& out, const std::vector<std::int64_t>& corners, std::size_t line) {
   if (corners.size() < 3) throw InputError(at_line(line) + "face with fewer than 3 corners");
   for (std::int64_t c : corners)
-    if (c < 0 || std::uint64_t(c) >= m.vertices.size())
+    if (c < 0 || std::uint64_t(c) >= out.count())
       throw InputError(at_line(line) + "face index " + std::to_string(c) + " out of range");
   if (corners.size() > 3) ++m.polygons_split;
   for (std::size_t k = 1; k + 1 < corners.size(); ++k)
@@ -140,7 +173,7 @@ void add_polygon(MeshData& m, const std::vector<std::int64_t>& corners, std::siz
 
 // ---- text columns -----------------------------------------------------------------------------
 
-void read_table(BlockReader& in, MeshData& m) {
+void read_table(BlockReader& in, MeshData& m, VertexOut& out) {
   std::vector<double> nums;
   std::size_t columns = 0;
   bool seen_data = false;
@@ -163,7 +196,7 @@ void read_table(BlockReader& in, MeshData& m) {
       throw InputError(at_line(in.line_no()) + "expected " + std::to_string(columns) +
                        " columns as on the first point line, found " + std::to_string(nums.size()));
     }
-    m.vertices.push_back({nums[0], nums[1], m.has_z ? nums[2] : 0.0});
+    out.add({nums[0], nums[1], m.has_z ? nums[2] : 0.0});
   }
 }
 
@@ -238,7 +271,7 @@ std::vector<std::string_view> words_of(std::string_view line) {
   return w;
 }
 
-void read_ply(BlockReader& in, MeshData& m, bool want_faces) {
+void read_ply(BlockReader& in, MeshData& m, VertexOut& out, bool want_faces) {
   std::string_view line;
   if (!in.next_line(line) || line != "ply") throw InputError("not a PLY file (no 'ply' magic)");
   std::string format;
@@ -305,7 +338,7 @@ void read_ply(BlockReader& in, MeshData& m, bool want_faces) {
     if (is_vertex) {
       if (ix < 0 || iy < 0) throw InputError("PLY vertex element has no x or y property");
       m.has_z = iz >= 0;
-      m.vertices.reserve(e.count);
+      out.reserve(e.count);
     }
     if (is_face && iface < 0) throw InputError("PLY face element has no vertex_indices list");
     if (is_face) m.triangles.reserve(e.count);
@@ -380,9 +413,9 @@ void read_ply(BlockReader& in, MeshData& m, bool want_faces) {
         for (double v : xyz)
           if (!std::isfinite(v))
             throw InputError("vertex " + std::to_string(r) + ": coordinate is NaN or infinite");
-        m.vertices.push_back({xyz[0], xyz[1], xyz[2]});
+        out.add({xyz[0], xyz[1], xyz[2]});
       } else if (is_face) {
-        add_polygon(m, corners, in.line_no());
+        add_polygon(m, out, corners, in.line_no());
       }
     }
     if (is_vertex) vertices_done = true;
@@ -392,7 +425,7 @@ void read_ply(BlockReader& in, MeshData& m, bool want_faces) {
 
 // ---- OFF --------------------------------------------------------------------------------------
 
-void read_off(BlockReader& in, MeshData& m, bool want_faces) {
+void read_off(BlockReader& in, MeshData& m, VertexOut& out, bool want_faces) {
   std::vector<double> nums;
   std::string_view first;
   do {
@@ -415,15 +448,15 @@ void read_off(BlockReader& in, MeshData& m, bool want_faces) {
   const std::uint64_t count = std::uint64_t(nums[0]);
   const std::uint64_t faces = nums.size() > 1 ? std::uint64_t(nums[1]) : 0;
   m.has_z = true;
-  m.vertices.reserve(count);
-  while (m.vertices.size() < count) {
+  out.reserve(count);
+  while (out.count() < count) {
     if (!in.next_line(l))
-      throw InputError("OFF file ends after " + std::to_string(m.vertices.size()) + " of " +
+      throw InputError("OFF file ends after " + std::to_string(out.count()) + " of " +
                        std::to_string(count) + " vertices");
     parse_numbers(l, nums, in.line_no());
     if (nums.empty()) continue;
     if (nums.size() < 3) throw InputError(at_line(in.line_no()) + "vertex needs 3 coordinates");
-    m.vertices.push_back({nums[0], nums[1], nums[2]});
+    out.add({nums[0], nums[1], nums[2]});
   }
   if (!want_faces) return;
   std::vector<std::int64_t> corners;
@@ -436,14 +469,14 @@ void read_off(BlockReader& in, MeshData& m, bool want_faces) {
     const std::size_t n = std::size_t(nums[0]);
     if (nums.size() < 1 + n) throw InputError(at_line(in.line_no()) + "face lists too few indices");
     corners.assign(nums.begin() + 1, nums.begin() + 1 + std::ptrdiff_t(n));
-    add_polygon(m, corners, in.line_no());
+    add_polygon(m, out, corners, in.line_no());
     ++f;
   }
 }
 
 // ---- OBJ --------------------------------------------------------------------------------------
 
-void read_obj(BlockReader& in, MeshData& m, bool want_faces) {
+void read_obj(BlockReader& in, MeshData& m, VertexOut& out, bool want_faces) {
   std::vector<double> nums;
   std::vector<std::int64_t> corners;
   std::string_view l;
@@ -453,7 +486,7 @@ void read_obj(BlockReader& in, MeshData& m, bool want_faces) {
     if (l.size() > 2 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
       parse_numbers(l.substr(2), nums, in.line_no());
       if (nums.size() < 3) throw InputError(at_line(in.line_no()) + "vertex needs 3 coordinates");
-      m.vertices.push_back({nums[0], nums[1], nums[2]});
+      out.add({nums[0], nums[1], nums[2]});
     } else if (want_faces && l.size() > 2 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t')) {
       corners.clear();
       for (auto w : words_of(l.substr(2))) {
@@ -461,18 +494,16 @@ void read_obj(BlockReader& in, MeshData& m, bool want_faces) {
         auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), idx);  // "i/t/n": take i
         if (ec != std::errc() || idx == 0)
           throw InputError(at_line(in.line_no()) + "bad face index '" + std::string(w) + "'");
-        corners.push_back(idx > 0 ? idx - 1 : std::int64_t(m.vertices.size()) + idx);
+        corners.push_back(idx > 0 ? idx - 1 : std::int64_t(out.count()) + idx);
       }
-      add_polygon(m, corners, in.line_no());
+      add_polygon(m, out, corners, in.line_no());
     }
   }
 }
 
-}  // namespace
-
 // LAS 1.0–1.4 (ASPRS), uncompressed, point data formats 0–10: the public header for the record
 // layout, scale and offset; every record starts with X, Y, Z as 32-bit integers.
-void read_las(BlockReader& in, MeshData& m) {
+void read_las(BlockReader& in, MeshData& m, VertexOut& out) {
   auto u16 = [](const unsigned char* p) { return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8; };
   auto u32 = [](const unsigned char* p) {
     return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
@@ -523,7 +554,7 @@ void read_las(BlockReader& in, MeshData& m) {
   }
   if (!in.take(data_offset - consumed)) throw InputError("LAS file ends before its point data");
   m.has_z = true;
-  m.vertices.reserve(std::size_t(std::min<std::uint64_t>(count, 1u << 26)));
+  out.reserve(std::min<std::uint64_t>(count, 1u << 26));
   for (std::uint64_t k = 0; k < count; ++k) {
     const unsigned char* p = in.take(record_length);
     if (!p)
@@ -532,11 +563,13 @@ void read_las(BlockReader& in, MeshData& m) {
     const auto coord = [&](int i) {
       return double(std::int32_t(u32(p + 4 * i))) * scale[i] + offset[i];
     };
-    m.vertices.push_back({coord(0), coord(1), coord(2)});
+    out.add({coord(0), coord(1), coord(2)});
   }
 }
 
-MeshData read_mesh_file(const std::string& path, bool want_faces) {
+// Reads by extension into `m` (has_z, triangles) and `out` (the vertices); returns the reader's
+// last line number (0: the file was empty).
+std::size_t read_by_extension(const std::string& path, bool want_faces, MeshData& m, VertexOut& out) {
   const std::string ext = lower_extension(path);
   const bool table = ext == ".xy" || ext == ".xyz" || ext == ".pts" || ext == ".txt";
   const bool points_only = table || ext == ".las";
@@ -545,14 +578,29 @@ MeshData read_mesh_file(const std::string& path, bool want_faces) {
                      ext + (want_faces ? "' (expected .ply .off .obj)"
                                        : "' (expected .xy .xyz .pts .txt .las .ply .off .obj)"));
   BlockReader reader(path);
+  if (table) read_table(reader, m, out);
+  else if (ext == ".las") read_las(reader, m, out);
+  else if (ext == ".ply") read_ply(reader, m, out, want_faces);
+  else if (ext == ".off") read_off(reader, m, out, want_faces);
+  else read_obj(reader, m, out, want_faces);
+  out.flush();
+  if (out.count() == 0) throw InputError(reader.line_no() == 0 ? "file is empty" : "no points in file");
+  return reader.line_no();
+}
+}  // namespace
+
+MeshData read_mesh_file(const std::string& path, bool want_faces) {
   MeshData m;
-  if (table) read_table(reader, m);
-  else if (ext == ".las") read_las(reader, m);
-  else if (ext == ".ply") read_ply(reader, m, want_faces);
-  else if (ext == ".off") read_off(reader, m, want_faces);
-  else read_obj(reader, m, want_faces);
-  if (m.vertices.empty()) throw InputError(reader.line_no() == 0 ? "file is empty" : "no points in file");
+  VertexOut out(&m.vertices, nullptr);
+  read_by_extension(path, want_faces, m, out);
   return m;
+}
+
+PointStreamInfo stream_point_file(const std::string& path, const PointBlockSink& sink) {
+  MeshData m;
+  VertexOut out(nullptr, &sink);
+  read_by_extension(path, false, m, out);
+  return {out.count(), m.has_z};
 }
 
 }  // namespace ishape

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
+#include <filesystem>
 #include <cstring>
 #include <array>
 #include <fstream>
@@ -224,6 +227,108 @@ TEST(ReadPoints, LasErrors) {
   EXPECT_NE(error_of(write_file("f.las", las_file(2, 11, 28, xyz, 4, 0))).find("format 11"), std::string::npos);
   EXPECT_NE(error_of(write_file("r.las", las_file(2, 1, 20, xyz, 4, 0))).find("record length"), std::string::npos);
   EXPECT_NE(error_of(write_file("h.las", std::string("LASF", 4))).find("shorter"), std::string::npos);
+}
+
+}  // namespace ishape
+
+namespace ishape {
+
+namespace {
+void expect_same_set(const PointSet& a, const PointSet& b) {
+  EXPECT_EQ(a.dim, b.dim);
+  EXPECT_EQ(a.input_count, b.input_count);
+  EXPECT_EQ(a.duplicates_merged, b.duplicates_merged);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  EXPECT_TRUE(a.points == b.points);
+  EXPECT_TRUE(a.first_input_index == b.first_input_index);
+}
+
+std::size_t entries_in(const std::string& dir) {
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) n += !e.path().empty();
+  return n;
+}
+
+// Small slabs and a buffer of a few records, so every path of the two passes runs on a small file.
+ExternalReadOptions tiny_slabs(const std::string& dir) {
+  ExternalReadOptions o;
+  o.dir = dir;
+  o.slab_points = 37;
+  o.buffer_bytes = 700;  // 10 records
+  return o;
+}
+}  // namespace
+
+TEST(ReadPointsExternal, EqualsTheInMemoryReadOnEveryFormat) {
+  // Duplicates (some far apart in the file), -0.0 against +0.0, negative coordinates, and x
+  // values repeated across many points (slab bounds fall on them).
+  std::vector<Point3> pts;
+  std::uint64_t s = 7;
+  auto u = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * 0x1.0p-53;
+  };
+  for (int i = 0; i < 3000; ++i) pts.push_back({std::floor(u() * 40) - 20, u() - 0.5, u()});
+  for (int i = 0; i < 300; ++i) pts.push_back(pts[std::size_t(u() * 3000)]);
+  pts.push_back({-0.0, 0.0, -0.0});
+  pts.push_back({0.0, -0.0, 0.0});
+  const std::string dir = test::temp_dir("external_read");
+  const std::string slabs = dir + "/work";
+  for (const char* name : {"/p.ply", "/p.xyz"}) {
+    SCOPED_TRACE(name);
+    write_points(dir + name, pts);
+    ExternalReadStats stats;
+    const PointSet ext = read_points_external(dir + name, tiny_slabs(slabs), &stats);
+    expect_same_set(ext, read_points(dir + name));
+    EXPECT_EQ(ext.duplicates_merged, 301u);  // 300 copies and the two spellings of the origin
+    EXPECT_GT(stats.slabs, 20u);             // 40 distinct x values
+    EXPECT_EQ(entries_in(slabs), 0u);        // the slab directory is gone
+  }
+  // Sorted by x in the file: each buffer fills one slab at a time.
+  std::vector<Point3> sorted = pts;
+  std::sort(sorted.begin(), sorted.end(), [](const Point3& a, const Point3& b) { return a.x < b.x; });
+  write_points(dir + "/sorted.ply", sorted);
+  expect_same_set(read_points_external(dir + "/sorted.ply", tiny_slabs(slabs)), read_points(dir + "/sorted.ply"));
+}
+
+TEST(ReadPointsExternal, OneXValueIsOneSlabAndTwoDStaysTwoD) {
+  const std::string plane = write_file("plane.xyz", "1 0 0\n1 1 0\n1 0 1\n1 1 1\n1 2 2\n1 0 0\n");
+  ExternalReadStats stats;
+  const std::string slabs = test::temp_dir("external_plane");
+  ExternalReadOptions o = tiny_slabs(slabs);
+  o.slab_points = 2;
+  expect_same_set(read_points_external(plane, o, &stats), read_points(plane));
+  EXPECT_EQ(stats.slabs, 1u);
+  EXPECT_EQ(stats.largest_slab, 6u);
+  const std::string flat = write_file("flat2.xyz", "0 0 7\n1 0 7\n0 1 7\n2 2 7\n");
+  EXPECT_EQ(read_points_external(flat, o).dim, 2);
+  const std::string xy = write_file("b.xy", "0 0\n3 1\n1 2\n2 2\n");
+  expect_same_set(read_points_external(xy, o), read_points(xy));
+  // LAS, streamed through the same passes.
+  const std::vector<std::array<std::int32_t, 3>> xyz{{100, 200, 3000}, {-50, 0, 1}, {7, -8, 9}, {0, 0, 0}};
+  const std::string las = write_file("c.las", las_file(2, 1, 28, xyz, 4, 0));
+  expect_same_set(read_points_external(las, o), read_points(las));
+}
+
+TEST(ReadPointsExternal, BadInputsGiveTheSameErrorsAndLeaveNothing) {
+  const std::string slabs = test::temp_dir("external_errors");
+  for (const auto& [name, content] :
+       {std::pair{"e.xyz", ""}, std::pair{"bad.xyz", "0 0 0\n1 x 2\n"}, std::pair{"two.xyz", "0 0 0\n1 1 1\n0 0 0\n"},
+        std::pair{"nan.xyz", "0 0 0\n1 nan 2\n"}}) {
+    SCOPED_TRACE(name);
+    const std::string path = write_file(name, content);
+    std::string ext_error;
+    try {
+      read_points_external(path, tiny_slabs(slabs));
+    } catch (const InputError& e) {
+      ext_error = e.what();
+    }
+    EXPECT_FALSE(ext_error.empty());
+    EXPECT_EQ(ext_error, error_of(path));
+    EXPECT_EQ(entries_in(slabs), 0u);
+  }
+  ExternalReadOptions o = tiny_slabs("/proc/no-such-dir");
+  EXPECT_THROW(read_points_external(write_file("ok.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"), o), OutputError);
 }
 
 }  // namespace ishape

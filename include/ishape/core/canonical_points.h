@@ -23,6 +23,24 @@ struct PointSet {
 // -0.0 is folded into +0.0). `dim` is stored as given.
 PointSet canonicalize(std::vector<Point3> raw, int dim);
 
+// A point as read with its 0-based input position.
+struct InputPoint {
+  Point3 p;
+  std::uint64_t index;
+};
+// Folds -0.0 into +0.0 (the one spelling of zero that canonical sets hold).
+inline Point3 fold_negative_zero(Point3 p) {
+  if (p.x == 0.0) p.x = 0.0;
+  if (p.y == 0.0) p.y = 0.0;
+  if (p.z == 0.0) p.z = 0.0;
+  return p;
+}
+// Sorts `recs` (points already folded) lexicographically and appends them to `set` with
+// duplicates merged, each keeping its first input position; the caller guarantees that every
+// point of `recs` follows every point already in `set` (canonicalize's one piece, or the slabs of
+// read_points_external in order). Updates points and first_input_index only.
+void append_canonical(std::vector<InputPoint>& recs, PointSet& set);
+
 // The 2D coordinates of a canonical set, in id order.
 std::vector<Point2> xy_of(const PointSet& set);
 

@@ -2,6 +2,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,5 +24,15 @@ struct MeshData {
 // .ply (ascii / binary little or big endian, streamed in large blocks), .off, .obj. With `want_faces`, faces are read too (and
 // required to index existing vertices). Throws InputError without the file name.
 MeshData read_mesh_file(const std::string& path, bool want_faces);
+
+// Reads a point file as read_mesh_file(path, false) does, but hands the vertices to `sink` in
+// blocks of at most 65 536, in file order, duplicates kept, holding one block at a time (the
+// first pass of a read that must not hold the whole cloud, io/read_points.h).
+using PointBlockSink = std::function<void(std::span<const Point3>)>;
+struct PointStreamInfo {
+  std::uint64_t count = 0;  // vertices delivered
+  bool has_z = false;
+};
+PointStreamInfo stream_point_file(const std::string& path, const PointBlockSink& sink);
 
 }  // namespace ishape

@@ -1,5 +1,7 @@
 // include/ishape/io/read_points.h
 #pragma once
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "ishape/core/canonical_points.h"
@@ -23,5 +25,29 @@ namespace ishape {
 // extension, an empty file, a malformed line or header, NaN/Inf/out-of-range coordinates (with the
 // line number), a truncated binary PLY or LAS, fewer than 3 distinct points.
 PointSet read_points(const std::string& path);
+
+// The same point set, read without ever holding the raw input: the first pass streams the file
+// (io/read_mesh.h) for the count, the dimension and a systematic sample of x; the second streams
+// it again into slab files in a new directory under `dir`, each slab an x range of about
+// `slab_points` points (from the sample's quantiles); each slab is then sorted on its own and
+// appended. Slabs are x ranges and the order is x first, so the slabs in order are the canonical
+// order: no merge. Peak memory is the result (32 bytes a point) plus one slab and the buffers,
+// instead of about twice the result. The slab directory is removed at the end, also on failure.
+//
+// Throws what read_points throws; also InputError when the file changed between the passes, and
+// OutputError naming a slab file that cannot be written or read back (full disk).
+struct ExternalReadOptions {
+  std::string dir;                                // where the slab directory goes; empty: $TMPDIR or /tmp
+  std::uint64_t slab_points = std::uint64_t(1) << 23;  // target points per slab (sorted in memory)
+  std::uint64_t buffer_bytes = std::uint64_t(64) << 20;  // records buffered before they are appended
+  // Called after each block of each pass: pass 1 or 2, points read in that pass.
+  std::function<void(int pass, std::uint64_t points)> progress;
+};
+struct ExternalReadStats {
+  std::size_t slabs = 0;        // non-empty slab files
+  std::uint64_t largest_slab = 0;  // points (duplicates included)
+};
+PointSet read_points_external(const std::string& path, const ExternalReadOptions& options,
+                              ExternalReadStats* stats = nullptr);
 
 }  // namespace ishape
