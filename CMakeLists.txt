@@ -100,9 +100,10 @@ add_library(ishape_tiles
   src/tiles/point_buckets.cpp
   src/tiles/tile_delaunay.cpp
   src/tiles/tiled_bc0.cpp
+  src/tiles/tiled_classify.cpp
   src/tiles/tile_store.cpp
   src/tiles/exact_sphere.cpp)
-target_link_libraries(ishape_tiles PUBLIC ishape_bc TBB::tbb PRIVATE CGAL::CGAL zstd::libzstd_shared)
+target_link_libraries(ishape_tiles PUBLIC ishape_bc ishape_label TBB::tbb PRIVATE CGAL::CGAL zstd::libzstd_shared)
 
 # --- the command line ----------------------------------------------------------------------------
 add_executable(ishape

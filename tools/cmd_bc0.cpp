@@ -59,47 +59,51 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   if (ext != ".ply" && ext != ".off" && ext != ".obj")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (3D BC0: .ply .off .obj)");
   const Bc0Kind kind = o.bc0 == "greedy" ? Bc0Kind::greedy : Bc0Kind::local;
-  DelaunayRun run = delaunay_run(points, o.common, kind, o.input, timer);
+  // Tiled: classified tile by tile, never stitched (delaunay_run).
+  DelaunayRun run = delaunay_run(points, o.common, kind, o.input, timer, false);
   const FlatDt3& dt = run.dt;
   Bc0Result3d r;
   std::size_t spanning = 0;
-  if (run.bc0) {  // from the tiles
-    r.triangles = std::move(*run.bc0);
+  // Faces as vertex triples, in ascending order, each with its deflated flag.
+  std::vector<std::array<VertexId, 3>> faces;
+  std::vector<std::uint8_t> deflated;
+  if (run.classes) {  // from the tiles: already in triple order
+    faces = std::move(run.bc0_triples);
+    r.classes = std::move(*run.classes);
+    deflated = r.classes.triangle_deflated;
     spanning = run.spanning;
-    timer.start("classification");
-    r.classes = classify_bc0(dt, r.triangles);
   } else {
     r = bc0_3d(dt, kind, timer);
     spanning = r.spanning.size();
+    run.cells = dt.num_cells(), run.triangles = dt.num_triangles(), run.edges = dt.num_edges();
+    std::vector<std::size_t> order(r.triangles.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return dt.tri_v[r.triangles[a]] < dt.tri_v[r.triangles[b]];
+    });
+    for (std::size_t k : order) faces.push_back(dt.tri_v[r.triangles[k]]), deflated.push_back(r.classes.triangle_deflated[k]);
   }
+  const std::size_t bc0_count = faces.size();
 
   timer.start("write");
-  // Faces in vertex-triple order, each with its deflated flag.
-  std::vector<std::size_t> order(r.triangles.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return dt.tri_v[r.triangles[a]] < dt.tri_v[r.triangles[b]];
-  });
   MeshOutput mesh;
   mesh.face_property = "deflated";
   mesh.vertex_property = "umbrellas";
   mesh.vertex_values = r.classes.umbrellas;
-  for (std::size_t k : order) {
-    mesh.faces.push_back(dt.tri_v[r.triangles[k]]);
-    mesh.face_values.push_back(r.classes.triangle_deflated[k]);
-  }
+  mesh.faces = std::move(faces);
+  mesh.face_values.assign(deflated.begin(), deflated.end());
   write_mesh(o.output, points, mesh);
   timer.stop();
 
   if (!o.common.report_path.empty()) {
     nlohmann::json rep = base_report("bc0", o.input, o.output, points, timer);
     rep["bc0_definition"] = o.bc0;
-    rep["delaunay_cells"] = dt.num_cells();
-    rep["delaunay_triangles"] = dt.num_triangles();
-    rep["delaunay_edges"] = dt.num_edges();
+    rep["delaunay_cells"] = run.cells;
+    rep["delaunay_triangles"] = run.triangles;
+    rep["delaunay_edges"] = run.edges;
     rep["spanning_triangles"] = spanning;
     if (!run.tiling.is_null()) rep["tiling"] = run.tiling;
-    rep["bc0_triangles"] = r.triangles.size();
+    rep["bc0_triangles"] = bc0_count;
     rep["outside_cells"] = r.classes.outside_cells;
     rep["deflated_triangles"] = r.classes.deflated_triangles;
     rep["deflated_edges"] = r.classes.deflated_edges;
@@ -112,7 +116,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
     std::fprintf(stderr,
                  "ishape: %s: %zu points -> BC0 of %zu triangles (%zu deflated vertices, %zu OC, "
                  "%zu CC), %.3f s -> %s\n",
-                 o.input.c_str(), points.points.size(), r.triangles.size(),
+                 o.input.c_str(), points.points.size(), bc0_count,
                  r.classes.deflated_vertices, r.classes.deflated_components,
                  r.classes.closed_components, timer.total(), o.output.c_str());
   return kOk;

@@ -50,7 +50,7 @@ class WorkDir {
 }  // namespace
 
 DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
-                         const std::string& input, StageTimer& timer) {
+                         const std::string& input, StageTimer& timer, bool stitch) {
   DelaunayRun run;
   // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
   // tiles, a quarter of the limit for the tiles in flight, one per thread (half stays for kept
@@ -64,11 +64,14 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     const double per_tile = double(flight_bytes) / (kTileBytesPerOwnedPoint * worker_threads(common));
     // Below ~16 000 points a tile, halos cost more than the tiles save (docs/tiles.md).
     tile_size = default_tile_size(points.points, std::size_t(std::max(per_tile, 16000.0)));
-    if (!common.quiet)
+    if (!common.quiet && stitch)
       std::fprintf(stderr,
                    "ishape: --memory-limit %.0f MB: tiles of side %g; it bounds the tile phase only: the "
                    "stages after it hold the whole triangulation, about %.0f MB\n",
                    double(common.memory_limit) / 1048576.0, tile_size, one_tile_bytes / 1048576.0);
+    else if (!common.quiet)
+      std::fprintf(stderr, "ishape: --memory-limit %.0f MB: tiles of side %g (BC0 classified tile by tile)\n",
+                   double(common.memory_limit) / 1048576.0, tile_size);
   }
   if (tile_size <= 0) {
     timer.start("delaunay");
@@ -80,6 +83,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                      " point(s); at least 4 are needed in 3D");
   TilingOptions options;
   options.tile_size = tile_size;
+  options.keep_cells = stitch;
+  options.classify = !stitch;
   options.flight_bytes = flight_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
@@ -114,13 +119,19 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   }
   TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points.points, options); });
   if (store && !work->keep()) store->remove_files(tiled.grid_tiles);
-  timer.start("stitch");
-  run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
-  std::vector<TriangleId> bc0;
-  bc0.reserve(tiled.triangles.size());
-  for (const auto& v : tiled.triangles) bc0.push_back(triangle_of(run.dt, v));
-  std::sort(bc0.begin(), bc0.end());
-  run.bc0 = std::move(bc0);
+  if (stitch) {
+    timer.start("stitch");
+    run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
+    std::vector<TriangleId> bc0;
+    bc0.reserve(tiled.triangles.size());
+    for (const auto& v : tiled.triangles) bc0.push_back(triangle_of(run.dt, v));
+    std::sort(bc0.begin(), bc0.end());
+    run.bc0 = std::move(bc0);
+  } else {
+    run.bc0_triples = std::move(tiled.triangles);
+    run.classes = std::move(tiled.classes);
+    run.cells = tiled.delaunay_cells, run.triangles = tiled.delaunay_triangles, run.edges = tiled.delaunay_edges;
+  }
   run.spanning = tiled.spanning;
   std::map<int, std::size_t> rounds;
   for (int r : tiled.halo_rounds) ++rounds[r];

@@ -20,7 +20,8 @@ int corner_of(const std::array<VertexId, 4>& cell, VertexId v) {
 }
 }  // namespace
 
-Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc) {
+Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc,
+                               std::span<const std::uint8_t> given_outside) {
   Bc0Classification r;
   const CellId nc = dt.num_cells();
   const VertexId inf = dt.infinite_vertex();
@@ -38,8 +39,10 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   // C_ext: flood from the infinite cells across non-BC facets (infinite facets are never BC).
   r.outside.assign(nc, 0);
   std::vector<CellId> stack;
-  for (CellId c = 0; c < nc; ++c)
-    if (dt.is_infinite(c)) r.outside[c] = 1, stack.push_back(c);
+  if (!given_outside.empty()) r.outside.assign(given_outside.begin(), given_outside.end());
+  else
+    for (CellId c = 0; c < nc; ++c)
+      if (dt.is_infinite(c)) r.outside[c] = 1, stack.push_back(c);
   while (!stack.empty()) {
     const CellId c = stack.back();
     stack.pop_back();
@@ -165,7 +168,10 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
       if (d < c) continue;
       for (int k = 0; k < 4; ++k) {
         if (k == i || !(split[c] >> k & 1)) continue;
-        groups.unite(node(c, k), node(d, corner_of(dt.cell_v[d], dt.cell_v[c][k])));
+        // d is outside too (the flood crossed this facet), unless the outside cells were given
+        // and are exact only near the vertices that matter (given_outside).
+        const int kd = corner_of(dt.cell_v[d], dt.cell_v[c][k]);
+        if (split[d] >> kd & 1) groups.unite(node(c, k), node(d, kd));
       }
     }
   }

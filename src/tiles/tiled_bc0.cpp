@@ -16,6 +16,7 @@
 #include "ishape/core/canonical_hash.h"
 #include "ishape/core/union_find.h"
 #include "ishape/tiles/tile_delaunay.h"
+#include "tile_state.h"
 
 namespace ishape {
 
@@ -80,40 +81,30 @@ double default_tile_size(std::span<const Point3> points, std::size_t max_points)
   return lo;
 }
 
+namespace tiles_internal {
+FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
+                std::vector<std::array<VertexId, 4>> cells) {
+  std::vector<Point3> p(global.size());
+  for (std::size_t i = 0; i < global.size(); ++i) p[i] = points[global[i]];
+  return flat_dt3_from_cells(std::move(p), std::move(cells));
+}
+
+void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
+          std::atomic<std::size_t>& reloads) {
+  if (t.kept || t.td.dt.num_cells() > 0) return;
+  TileRecord r = options.store->read_or_throw(grid_tile);
+  if (r.global != t.td.global) throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
+  t.td.dt = rebuild(points, t.td.global, std::move(r.cells));
+  ++reloads;
+}
+
+void unload(Tile& t) {
+  if (!t.kept) t.td.dt = FlatDt3{};
+}
+}  // namespace tiles_internal
+
 namespace {
-using Triple = std::array<VertexId, 3>;
-
-struct Tile {
-  std::vector<VertexId> owned;  // global ids, ascending
-  TileDelaunay td;              // td.dt is empty while the triangulation is only in the store
-  bool kept = true;             // td.dt stays in memory between the phases
-  std::vector<std::uint8_t> in_bc0, edge_done;  // per local triangle, per local edge
-  std::vector<TriangleId> work;
-  std::vector<Triple> inbox, outbox;
-};
-
-Triple global_triple(const Tile& t, TriangleId u) {
-  const auto& v = t.td.dt.tri_v[u];
-  return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
-}
-
-// The local id of a triangle the tile owns (its star is exact there, so it is present).
-TriangleId find_triangle(const Tile& t, const Triple& g) {
-  const auto& ids = t.td.global;
-  std::array<VertexId, 3> l;
-  for (int k = 0; k < 3; ++k) {
-    const auto it = std::lower_bound(ids.begin(), ids.end(), g[k]);
-    if (it == ids.end() || *it != g[k]) throw std::logic_error("tiled BC0: a triangle's vertex is missing in its tile");
-    l[k] = VertexId(it - ids.begin());
-  }
-  const FlatDt3& dt = t.td.dt;
-  const std::array<VertexId, 2> ab{l[0], l[1]};
-  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
-  if (e != dt.edge_v.end() && *e == ab)
-    for (TriangleId u : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
-      if (dt.tri_v[u] == l) return u;
-  throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
-}
+using namespace tiles_internal;
 
 // Roughly the bytes a tile's triangulation holds (its largest arrays).
 std::size_t bytes_of(const FlatDt3& dt) {
@@ -121,12 +112,6 @@ std::size_t bytes_of(const FlatDt3& dt) {
          dt.edge_v.capacity() * 12 + dt.edge_tris.capacity() * 4 + dt.vertex_cells.capacity() * 8;
 }
 
-FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
-                std::vector<std::array<VertexId, 4>> cells) {
-  std::vector<Point3> p(global.size());
-  for (std::size_t i = 0; i < global.size(); ++i) p[i] = points[global[i]];
-  return flat_dt3_from_cells(std::move(p), std::move(cells));
-}
 }  // namespace
 
 std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions& options) {
@@ -139,19 +124,6 @@ std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions
 }
 
 namespace {
-// Makes td.dt present, reading it back from the store when it was dropped.
-void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
-          std::atomic<std::size_t>& reloads) {
-  if (t.kept || t.td.dt.num_cells() > 0) return;
-  TileRecord r = options.store->read_or_throw(grid_tile);
-  if (r.global != t.td.global) throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
-  t.td.dt = rebuild(points, t.td.global, std::move(r.cells));
-  ++reloads;
-}
-void unload(Tile& t) {
-  if (!t.kept) t.td.dt = FlatDt3{};
-}
-
 // Takes a stored tile instead of computing it, if it holds exactly the tile's owned points.
 bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
                  std::vector<std::pair<double, Triple>>& candidates) {
@@ -275,6 +247,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       ++r.spanning;
     }
   }
+  std::vector<std::pair<double, Triple>>().swap(all);
 
   // 4: closure rounds.
   for (;;) {
@@ -341,9 +314,17 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         r.cells.push_back(g);
       }
     }
-    t = Tile{};
+    if (!options.classify) {
+      t = Tile{};
+      continue;
+    }
+    std::vector<std::uint8_t>().swap(t.in_bc0);
+    std::vector<std::uint8_t>().swap(t.edge_done);
+    unload(t);
   }
   std::sort(r.triangles.begin(), r.triangles.end());
+  // 5: the classification, tile by tile.
+  if (options.classify) classify_tiles(tiles, grid_id, tile_of, points, options, reloads, r);
   r.reloads = reloads;
   return r;
 }

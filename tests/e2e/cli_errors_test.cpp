@@ -270,12 +270,15 @@ TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit
     return std::string((std::istreambuf_iterator<char>(f)), {});
   };
   ASSERT_EQ(run("bc0 " + in + " -o " + one + " -q").code, 0);
-  // 20 MB is less than a one-tile run needs (about 50 MB): tiles, and a line that says what the
-  // limit bounds.
+  // 20 MB is less than a one-tile run needs (about 50 MB): tiles, and a line that says so; bc0
+  // classifies tile by tile (no stitched triangulation), reconstruct says what the limit bounds.
   const Result r = run("bc0 " + in + " -o " + tiled + " --memory-limit 20M --report " + dir() + "/limit.json");
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("bounds the tile phase only"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("classified tile by tile"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(one), slurp(tiled));
+  const Result s = run("reconstruct " + in + " -o " + dir() + "/limit_surface.ply --memory-limit 20M");
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(s.err.find("bounds the tile phase only"), std::string::npos) << s.err;
   const std::string report = slurp(dir() + "/limit.json");
   EXPECT_NE(report.find("\"tile_size_from_memory_limit\": true"), std::string::npos) << report;
   EXPECT_EQ(report.find("\"tiles\": 1,"), std::string::npos) << report;

@@ -41,15 +41,39 @@ double side_for(std::span<const Point3> points, double per_tile) {
   return std::cbrt(v * per_tile / double(points.size()));
 }
 
+// The tiles' classification against classify_bc0 on the global triangulation.
+void expect_classes_equal(const TiledBc0& tiled, const Reference& ref, const std::string& what) {
+  std::vector<TriangleId> bc;  // in the order of tiled.triangles (sorted triples)
+  for (TriangleId t = 0; t < ref.dt.num_triangles(); ++t)
+    if (std::binary_search(ref.bc0.begin(), ref.bc0.end(), ref.dt.tri_v[t])) bc.push_back(t);
+  std::sort(bc.begin(), bc.end(), [&](TriangleId a, TriangleId b) { return ref.dt.tri_v[a] < ref.dt.tri_v[b]; });
+  const Bc0Classification want = classify_bc0(ref.dt, bc);
+  const Bc0Classification& got = tiled.classes;
+  EXPECT_EQ(got.triangle_deflated, want.triangle_deflated) << what;
+  EXPECT_EQ(got.umbrellas, want.umbrellas) << what;
+  EXPECT_EQ(got.outside_groups, want.outside_groups) << what;
+  EXPECT_EQ(got.outside_cells, want.outside_cells) << what;
+  EXPECT_EQ(got.deflated_triangles, want.deflated_triangles) << what;
+  EXPECT_EQ(got.deflated_edges, want.deflated_edges) << what;
+  EXPECT_EQ(got.deflated_vertices, want.deflated_vertices) << what;
+  EXPECT_EQ(got.deflated_components, want.deflated_components) << what;
+  EXPECT_EQ(got.closed_components, want.closed_components) << what;
+  EXPECT_EQ(tiled.delaunay_cells, ref.dt.num_cells()) << what;
+  EXPECT_EQ(tiled.delaunay_triangles, ref.dt.num_triangles()) << what;
+  EXPECT_EQ(tiled.delaunay_edges, ref.dt.num_edges()) << what;
+}
+
 void expect_tiles_exact(std::span<const Point3> points, const std::string& what,
                         std::initializer_list<double> per_tile = {1e18, 4000, 500}) {
   const Reference ref = one_global_run(points);
   for (double pt : per_tile) {
     TilingOptions o;
     o.tile_size = pt >= 1e18 ? 0 : side_for(points, pt);
+    o.classify = true;
     const TiledBc0 tiled = tiled_local_bc0(points, o);
     EXPECT_EQ(tiled.triangles, ref.bc0) << what << ", " << tiled.tiles << " tiles";
     const FlatDt3 stitched = flat_dt3_from_cells({points.begin(), points.end()}, tiled.cells);
+    expect_classes_equal(tiled, ref, what + ", " + std::to_string(tiled.tiles) + " tiles");
     EXPECT_EQ(stitched.cell_v, ref.dt.cell_v) << what << ", " << tiled.tiles << " tiles";
     EXPECT_EQ(stitched.cell_n, ref.dt.cell_n) << what;
     EXPECT_EQ(stitched.tri_v, ref.dt.tri_v) << what;

@@ -32,6 +32,11 @@ struct Bc0Classification {
   std::size_t closed_components = 0;    // CC
 };
 
-Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc);
+// With `given_outside` (one byte per cell), that is C_ext instead of the flood: the tiles classify
+// their part of the triangulation with the outside cells they learned from the others
+// (tiles/tiled_bc0.h). Each entity's class reads only the cells of its own star, so it is exact
+// wherever those are.
+Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc,
+                               std::span<const std::uint8_t> given_outside = {});
 
 }  // namespace ishape

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ishape/label/classify_bc0.h"
 #include "ishape/tiles/point_buckets.h"
 #include "ishape/tiles/tile_store.h"
 
@@ -17,6 +18,7 @@ struct TilingOptions {
   double tile_size = 0;       // side of the grid's cubes; 0 or more than the extent: one tile
   double initial_halo = -1;   // < 0: from the owned points' spacing (estimate_halo)
   bool keep_cells = true;     // deliver the owned cells (for the global stages)
+  bool classify = false;      // classify BC0 tile by tile (TiledBc0::classes): no stitching needed
   // Called after each tile's triangulation (from worker threads, one call at a time).
   std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_done)> progress;
   // The tile store (tile_store.h), or none: then every tile stays in memory. With a store, each
@@ -83,6 +85,11 @@ struct TiledBc0 {
   std::size_t reloads = 0;                          // triangulations read back from the store
   std::size_t largest_tile = 0;                     // owned points of the largest tile
   int tiles_in_flight = 0;                          // the bound flight_bytes gave (0: none)
+  // With options.classify: what classify_bc0 gives on the global triangulation, computed tile by
+  // tile (docs/tiles.md): triangle_deflated in the order of `triangles`, umbrellas and
+  // outside_groups per vertex, and every count; `outside` and `edge_deflated` stay empty.
+  Bc0Classification classes;
+  std::size_t delaunay_cells = 0, delaunay_triangles = 0, delaunay_edges = 0;  // with classify
 };
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);

@@ -1,0 +1,63 @@
+// The state of one tile during a tiled run, shared by the phases of tiled_local_bc0
+// (tiled_bc0.cpp: triangulations, candidates, closure; tiled_classify.cpp: classification).
+#pragma once
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <stdexcept>
+#include <span>
+#include <vector>
+
+#include "ishape/tiles/tile_delaunay.h"
+#include "ishape/tiles/tiled_bc0.h"
+
+namespace ishape::tiles_internal {
+
+using Triple = std::array<VertexId, 3>;
+
+struct Tile {
+  std::vector<VertexId> owned;  // global ids, ascending
+  TileDelaunay td;              // td.dt is empty while the triangulation is only in the store
+  bool kept = true;             // td.dt stays in memory between the phases
+  std::vector<std::uint8_t> in_bc0, edge_done;  // per local triangle, per local edge
+  std::vector<TriangleId> work;
+  std::vector<Triple> inbox, outbox;
+};
+
+inline Triple global_triple(const Tile& t, TriangleId u) {
+  const auto& v = t.td.dt.tri_v[u];
+  return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
+}
+
+// The local id of a triangle the tile owns (its star is exact there, so it is present).
+inline TriangleId find_triangle(const Tile& t, const Triple& g) {
+  const auto& ids = t.td.global;
+  std::array<VertexId, 3> l;
+  for (int k = 0; k < 3; ++k) {
+    const auto it = std::lower_bound(ids.begin(), ids.end(), g[k]);
+    if (it == ids.end() || *it != g[k]) throw std::logic_error("tiled BC0: a triangle's vertex is missing in its tile");
+    l[k] = VertexId(it - ids.begin());
+  }
+  const FlatDt3& dt = t.td.dt;
+  const std::array<VertexId, 2> ab{l[0], l[1]};
+  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
+  if (e != dt.edge_v.end() && *e == ab)
+    for (TriangleId u : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
+      if (dt.tri_v[u] == l) return u;
+  throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
+}
+
+FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
+                std::vector<std::array<VertexId, 4>> cells);
+// Makes td.dt present, reading it back from the store when it was dropped.
+void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
+          std::atomic<std::size_t>& reloads);
+// Drops td.dt again unless it is kept in memory.
+void unload(Tile& t);
+
+// Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
+void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
+                    const std::vector<std::uint32_t>& tile_of, std::span<const Point3> points,
+                    const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r);
+
+}  // namespace ishape::tiles_internal

@@ -1,0 +1,308 @@
+// Step 5 of the tiled run: BC0's classification (label/classify_bc0.h) without the stitched
+// triangulation. Every global cell is owned by one tile (the one of its smallest vertex), and a
+// tile holds the exact star of each of its owned points, so:
+//  1. each tile joins its owned cells into pieces across non-BC facets and lists the facets its
+//     owned cells share with cells owned elsewhere (each such facet is listed by exactly two
+//     tiles); one union-find over all pieces, joined across the non-BC listed facets, gives C_ext
+//     (the pieces connected to an infinite cell);
+//  2. each tile asks the owners of the other cells in its owned points' stars whether they are
+//     outside;
+//  3. each tile classifies its triangulation with those outside cells (classify_bc0 with
+//     given_outside) and keeps what it owns: triangles and edges by their smallest vertex,
+//     vertices; the components (OC through vertices, CC through edges) are joined globally.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+
+#include "ishape/core/union_find.h"
+#include "tile_state.h"
+
+namespace ishape::tiles_internal {
+
+namespace {
+using Quad = std::array<VertexId, 4>;
+
+// BC0 triangles (sorted triples) grouped by their smallest vertex, for lookups by triple.
+class Bc0Index {
+ public:
+  Bc0Index(const std::vector<Triple>& triangles, std::size_t vertices) : triangles_(triangles), begin_(vertices + 2, 0) {
+    for (const Triple& t : triangles) ++begin_[t[0] + 1];
+    for (std::size_t v = 0; v + 1 < begin_.size(); ++v) begin_[v + 1] += begin_[v];
+  }
+  // The index of `g` in the sorted list, or kNone.
+  std::uint32_t find(const Triple& g) const {
+    if (g[0] + 1 >= begin_.size()) return kNone;
+    for (std::uint32_t k = begin_[g[0]]; k < begin_[g[0] + 1]; ++k)
+      if (triangles_[k] == g) return k;
+    return kNone;
+  }
+
+ private:
+  const std::vector<Triple>& triangles_;
+  std::vector<std::uint32_t> begin_;
+};
+
+struct Request {  // is this cell outside? (asked of its owner)
+  Quad cell;      // global ids, sorted (the infinite vertex, points.size(), last)
+  std::uint32_t from_tile;
+  CellId from_cell;  // local in the asking tile
+};
+
+// What one tile's pass over its triangulation sees: its BC triangles (local ids) and its owned
+// cells in pieces.
+struct TileView {
+  std::vector<std::uint8_t> bc;        // per local triangle; exact on the facets of needed cells
+  std::vector<std::uint32_t> piece;    // per local cell: its piece if owned, else kNone
+  std::uint32_t pieces = 0;
+};
+
+bool owned_cell(const Tile& t, CellId c) {
+  const auto& v = t.td.dt.cell_v[c];
+  return t.td.owned[std::min({v[0], v[1], v[2], v[3]})];
+}
+bool needed_cell(const Tile& t, CellId c) {
+  const auto& v = t.td.dt.cell_v[c];
+  const VertexId inf = t.td.dt.infinite_vertex();
+  for (VertexId x : v)
+    if (x != inf && t.td.owned[x]) return true;
+  return false;
+}
+
+Quad global_quad(const Tile& t, CellId c, VertexId global_inf) {
+  const FlatDt3& dt = t.td.dt;
+  Quad g;
+  for (int k = 0; k < 4; ++k) g[k] = dt.cell_v[c][k] == dt.infinite_vertex() ? global_inf : t.td.global[dt.cell_v[c][k]];
+  std::sort(g.begin(), g.end());
+  return g;
+}
+
+TileView view_of(const Tile& t, const Bc0Index& bc0) {
+  const FlatDt3& dt = t.td.dt;
+  TileView w;
+  w.bc.assign(dt.num_triangles(), 0);
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (!needed_cell(t, c)) continue;
+    for (TriangleId u : dt.cell_t[c])
+      if (u != kNone && !w.bc[u]) w.bc[u] = bc0.find(global_triple(t, u)) != kNone ? 1 : 2;
+  }
+  for (auto& b : w.bc) b = b == 1;
+  CompactSets sets(dt.num_cells());
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (!owned_cell(t, c)) continue;
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = dt.cell_n[c][i];
+      const TriangleId u = dt.cell_t[c][i];
+      if (d > c && owned_cell(t, d) && !(u != kNone && w.bc[u])) sets.unite(c, d);
+    }
+  }
+  w.piece.assign(dt.num_cells(), kNone);
+  for (CellId c = 0; c < dt.num_cells(); ++c)  // the smallest member is the root: met first
+    if (owned_cell(t, c)) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
+  return w;
+}
+
+// The local cell with these global vertices (a cell the tile owns, so present).
+CellId find_cell(const Tile& t, const Quad& g, VertexId global_inf) {
+  const FlatDt3& dt = t.td.dt;
+  Triple first{g[0], g[1], g[2]};  // finite: the infinite vertex sorts last
+  const TriangleId u = find_triangle(t, first);
+  Quad want;
+  for (int k = 0; k < 4; ++k)
+    want[k] = g[k] == global_inf ? dt.infinite_vertex()
+                                 : VertexId(std::lower_bound(t.td.global.begin(), t.td.global.end(), g[k]) - t.td.global.begin());
+  for (CellId c : dt.tri_c[u]) {
+    Quad v = dt.cell_v[c];
+    std::sort(v.begin(), v.end());
+    if (v == want) return c;
+  }
+  throw std::logic_error("tiled classification: a cell is missing in the tile that owns it");
+}
+}  // namespace
+
+void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
+                    const std::vector<std::uint32_t>& tile_of, std::span<const Point3> points,
+                    const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r) {
+  const std::size_t nt = tiles.size();
+  const VertexId global_inf = VertexId(points.size());
+  const Bc0Index bc0(r.triangles, points.size());
+  int in_flight = tbb::this_task_arena::max_concurrency();
+  if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
+  tbb::task_arena arena(in_flight);
+  auto for_each_tile = [&](auto&& f) {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) f(i);
+      });
+    });
+  };
+
+  // 1: pieces, the facets shared with other tiles' cells, and the questions for their owners.
+  std::vector<std::uint32_t> pieces(nt);
+  std::vector<std::vector<std::pair<Triple, std::uint32_t>>> shared(nt);  // (facet, local piece)
+  std::vector<std::vector<std::uint32_t>> infinite(nt);                   // local pieces
+  std::vector<std::vector<Request>> asked(nt);                            // by the asking tile
+  for_each_tile([&](std::size_t i) {
+    Tile& t = tiles[i];
+    load(t, grid_id[i], points, options, reloads);
+    const FlatDt3& dt = t.td.dt;
+    const TileView w = view_of(t, bc0);
+    pieces[i] = w.pieces;
+    for (CellId c = 0; c < dt.num_cells(); ++c) {
+      if (w.piece[c] == kNone) {
+        if (needed_cell(t, c)) {
+          const Quad g = global_quad(t, c, global_inf);
+          asked[i].push_back({g, std::uint32_t(i), c});
+        }
+        continue;
+      }
+      if (dt.is_infinite(c)) infinite[i].push_back(w.piece[c]);
+      for (int k = 0; k < 4; ++k) {
+        if (w.piece[dt.cell_n[c][k]] != kNone) continue;
+        Triple f;
+        int m = 0;
+        for (int q = 0; q < 4; ++q)
+          if (q != k) f[m++] = dt.cell_v[c][q] == dt.infinite_vertex() ? global_inf : t.td.global[dt.cell_v[c][q]];
+        std::sort(f.begin(), f.end());
+        shared[i].push_back({f, w.piece[c]});
+      }
+    }
+    unload(t);
+  });
+  std::vector<std::uint32_t> base(nt + 1, 0);
+  for (std::size_t i = 0; i < nt; ++i) base[i + 1] = base[i] + pieces[i];
+  UnionFind outside_sets(base[nt]);
+  {
+    std::vector<std::pair<Triple, std::uint32_t>> all;
+    for (std::size_t i = 0; i < nt; ++i) {
+      for (const auto& [f, p] : shared[i]) all.push_back({f, base[i] + p});
+      std::vector<std::pair<Triple, std::uint32_t>>().swap(shared[i]);
+    }
+    std::sort(all.begin(), all.end());
+    for (std::size_t k = 0; k < all.size(); k += 2) {
+      if (k + 1 >= all.size() || all[k + 1].first != all[k].first || (k + 2 < all.size() && all[k + 2].first == all[k].first))
+        throw std::logic_error("tiled classification: a facet between tiles is not listed by exactly two");
+      const Triple& f = all[k].first;
+      if (f[2] == global_inf || bc0.find(f) == kNone) outside_sets.unite(all[k].second, all[k + 1].second);
+    }
+  }
+  std::vector<std::uint8_t> outside_root(base[nt], 0);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (std::uint32_t p : infinite[i]) outside_root[outside_sets.find(base[i] + p)] = 1;
+  auto piece_outside = [&](std::size_t tile, std::uint32_t p) { return outside_root[outside_sets.find(base[tile] + p)]; };
+
+  // 2: each owner answers the questions about its cells.
+  std::vector<std::vector<Request>> to_owner(nt);
+  for (std::size_t i = 0; i < nt; ++i) {
+    for (const Request& q : asked[i]) to_owner[tile_of[q.cell[0]]].push_back(q);
+    std::vector<Request>().swap(asked[i]);
+  }
+  std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order
+  for_each_tile([&](std::size_t i) {
+    if (to_owner[i].empty()) return;
+    Tile& t = tiles[i];
+    load(t, grid_id[i], points, options, reloads);
+    const TileView w = view_of(t, bc0);
+    for (const Request& q : to_owner[i]) {
+      const CellId c = find_cell(t, q.cell, global_inf);
+      answers[i].push_back({q.from_cell, piece_outside(i, w.piece[c])});
+    }
+    unload(t);
+  });
+  std::vector<std::vector<std::pair<CellId, std::uint8_t>>> told(nt);  // per asking tile
+  for (std::size_t i = 0; i < nt; ++i) {
+    for (std::size_t k = 0; k < to_owner[i].size(); ++k) told[to_owner[i][k].from_tile].push_back(answers[i][k]);
+    std::vector<Request>().swap(to_owner[i]);
+    std::vector<std::pair<CellId, std::uint8_t>>().swap(answers[i]);
+  }
+
+  // 3: each tile classifies its part; what it owns goes into the result.
+  Bc0Classification& cl = r.classes;
+  cl.triangle_deflated.assign(r.triangles.size(), 0);
+  cl.umbrellas.assign(points.size(), 0);
+  cl.outside_groups.assign(points.size(), 0);
+  struct Owned {
+    std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
+    std::vector<std::array<VertexId, 2>> deflated_edge_ends;  // global
+    std::vector<std::array<std::uint32_t, 2>> closed_pairs;   // BC0 indices sharing an owned edge
+  };
+  std::vector<Owned> owned(nt);
+  for_each_tile([&](std::size_t i) {
+    Tile& t = tiles[i];
+    load(t, grid_id[i], points, options, reloads);
+    const FlatDt3& dt = t.td.dt;
+    const TileView w = view_of(t, bc0);
+    std::vector<std::uint8_t> outside(dt.num_cells(), 0);
+    for (CellId c = 0; c < dt.num_cells(); ++c)
+      if (w.piece[c] != kNone) outside[c] = piece_outside(i, w.piece[c]);
+    for (const auto& [c, o] : told[i]) outside[c] = o;
+    std::vector<TriangleId> bc;
+    for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+      if (w.bc[u]) bc.push_back(u);
+    const Bc0Classification local = classify_bc0(dt, bc, outside);
+    Owned& o = owned[i];
+    std::vector<std::uint32_t> index_of(dt.num_triangles(), kNone);  // local BC position
+    for (std::size_t k = 0; k < bc.size(); ++k) {
+      index_of[bc[k]] = std::uint32_t(k);
+      if (!t.td.owned[dt.tri_v[bc[k]][0]]) continue;
+      cl.triangle_deflated[bc0.find(global_triple(t, bc[k]))] = local.triangle_deflated[k];
+    }
+    for (VertexId v = 0; v < dt.num_vertices(); ++v)
+      if (t.td.owned[v]) {
+        cl.umbrellas[t.td.global[v]] = local.umbrellas[v];
+        cl.outside_groups[t.td.global[v]] = local.outside_groups[v];
+      }
+    for (CellId c = 0; c < dt.num_cells(); ++c)
+      if (w.piece[c] != kNone) ++o.cells, o.outside_cells += outside[c];
+    for (TriangleId u = 0; u < dt.num_triangles(); ++u) o.triangles += t.td.owned[dt.tri_v[u][0]];
+    for (EdgeId e = 0; e < dt.num_edges(); ++e) {
+      const auto& ev = dt.edge_v[e];
+      if (!t.td.owned[ev[0]]) continue;
+      ++o.edges;
+      if (local.edge_deflated[e]) ++o.deflated_edges, o.deflated_edge_ends.push_back({t.td.global[ev[0]], t.td.global[ev[1]]});
+      std::uint32_t first = kNone;
+      for (TriangleId u : dt.triangles_around(e)) {
+        if (index_of[u] == kNone || local.triangle_deflated[index_of[u]]) continue;
+        const std::uint32_t g = bc0.find(global_triple(t, u));
+        if (first == kNone) first = g;
+        else o.closed_pairs.push_back({first, g});
+      }
+    }
+    unload(t);
+  });
+
+  // Counts and components.
+  for (const Owned& o : owned) {
+    cl.outside_cells += o.outside_cells;
+    cl.deflated_edges += o.deflated_edges;
+    r.delaunay_cells += o.cells, r.delaunay_triangles += o.triangles, r.delaunay_edges += o.edges;
+  }
+  for (auto d : cl.triangle_deflated) cl.deflated_triangles += d;
+  for (auto g : cl.outside_groups) cl.deflated_vertices += g > 1;
+  {  // OC: deflated triangles, edges and vertices, through shared vertices
+    UnionFind uf(points.size());
+    std::vector<std::uint8_t> involved(points.size(), 0);
+    for (std::size_t k = 0; k < r.triangles.size(); ++k)
+      if (cl.triangle_deflated[k]) {
+        const Triple& v = r.triangles[k];
+        uf.unite(v[0], v[1]), uf.unite(v[0], v[2]);
+        involved[v[0]] = involved[v[1]] = involved[v[2]] = 1;
+      }
+    for (const Owned& o : owned)
+      for (const auto& e : o.deflated_edge_ends) uf.unite(e[0], e[1]), involved[e[0]] = involved[e[1]] = 1;
+    for (VertexId v = 0; v < points.size(); ++v) {
+      if (cl.outside_groups[v] > 1) involved[v] = 1;
+      cl.deflated_components += involved[v] && uf.find(v) == v;
+    }
+  }
+  {  // CC: the other BC triangles, through shared edges
+    CompactSets uf(r.triangles.size());
+    for (const Owned& o : owned)
+      for (const auto& p : o.closed_pairs) uf.unite(p[0], p[1]);
+    for (std::uint32_t k = 0; k < r.triangles.size(); ++k)
+      cl.closed_components += !cl.triangle_deflated[k] && uf.find(k) == k;
+  }
+}
+
+}  // namespace ishape::tiles_internal
