@@ -102,6 +102,15 @@ PointSet load_points(const std::string& path, StageTimer& timer, const CommonOpt
   return set;
 }
 
+void warn_if_over_memory_limit(const CommonOptions& common) {
+  const double peak = double(peak_rss_bytes()), limit = double(common.memory_limit);
+  if (common.memory_limit == 0 || common.quiet || peak <= limit) return;
+  std::fprintf(stderr,
+               "ishape: warning: peak memory %.0f MB went above --memory-limit %.0f MB (the points and the "
+               "global arrays are not bounded by it; docs/tiles.md)\n",
+               peak / 1048576.0, limit / 1048576.0);
+}
+
 nlohmann::json base_report(const std::string& command, const std::string& input,
                            const std::string& output, const PointSet& points,
                            const StageTimer& timer) {
@@ -114,6 +123,7 @@ nlohmann::json base_report(const std::string& command, const std::string& input,
   r["duplicates_merged"] = points.duplicates_merged;
   r["points"] = points.points.size();
   r["seconds"] = seconds_json(timer);
+  r["peak_bytes"] = peak_rss_bytes();
   return r;
 }
 

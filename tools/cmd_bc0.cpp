@@ -119,6 +119,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
                  o.input.c_str(), points.points.size(), bc0_count,
                  r.classes.deflated_vertices, r.classes.deflated_components,
                  r.classes.closed_components, timer.total(), o.output.c_str());
+  warn_if_over_memory_limit(o.common);
   return kOk;
 }
 

@@ -152,6 +152,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                  topo.genus ? std::to_string(*topo.genus).c_str() : "-",
                  topo.closed && topo.manifold ? "closed manifold" : "NOT a closed manifold",
                  r.off_surface.size(), timer.total(), o.output.c_str());
+  warn_if_over_memory_limit(o.common);
   return kOk;
 }
 

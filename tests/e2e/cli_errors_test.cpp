@@ -286,6 +286,12 @@ TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit
   const Result big = run("bc0 " + in + " -o " + roomy + " --memory-limit 4G --report " + dir() + "/roomy.json");
   EXPECT_EQ(big.code, 0) << big.err;
   EXPECT_EQ(slurp(dir() + "/roomy.json").find("\"tiling\""), std::string::npos);
+  EXPECT_EQ(big.err.find("went above --memory-limit"), std::string::npos) << big.err;
+  // A limit no run can keep: the same result, and a warning that says so.
+  const Result tiny = run("bc0 " + in + " -o " + roomy + " --memory-limit 64K");
+  EXPECT_EQ(tiny.code, 0) << tiny.err;
+  EXPECT_NE(tiny.err.find("went above --memory-limit 0 MB"), std::string::npos) << tiny.err;
+  EXPECT_EQ(slurp(one), slurp(roomy));
   EXPECT_EQ(slurp(one), slurp(roomy));
 }
 
