@@ -60,6 +60,7 @@ int run_one(const CheckOptions& o, int threads, int order, double tile_size) {
     common.threads = threads;
     common.tile_size = tile_size;
     common.quiet = true;
+    common.memory_limit = o.common.memory_limit;  // the tile store and its read-backs, as a user's run
     const DelaunayRun run = delaunay_run(points, common, kind, o.input, timer);
     const FlatDt3& dt = run.dt;
     Reconstruct3dOptions options;
@@ -87,7 +88,8 @@ int run_one(const CheckOptions& o, int threads, int order, double tile_size) {
                             {"bc0_hash", hex(bc0.value())}, {"bc0_simplices", bc0_count},
                             {"surface_hash", hex(surface.value())},
                             {"surface_simplices", surface_count},
-                            {"seconds", seconds},         {"peak_bytes", peak_rss_bytes()}};
+                            {"seconds", seconds},         {"peak_bytes", peak_rss_bytes()},
+                            {"memory_limit_bytes", o.common.memory_limit}};
   std::printf("%s\n", line.dump().c_str());
   return kOk;
 }
@@ -105,6 +107,7 @@ nlohmann::json spawn(const CheckOptions& o, int threads, int order, double tile_
   std::snprintf(tile, sizeof tile, "%.17g", tile_size);
   const std::string one = std::to_string(threads) + ":" + std::to_string(order) + ":" + tile;
   std::vector<std::string> args{"ishape", "check", o.input, "--bc0", o.bc0, "--run-one", one, "--quiet"};
+  if (o.common.memory_limit > 0) args.insert(args.end(), {"--memory-limit", std::to_string(o.common.memory_limit)});
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("check: cannot start a process");
   if (pid == 0) {
@@ -199,6 +202,17 @@ Subcommand add_check(CLI::App& app) {
       ->check(CLI::IsMember({"local", "greedy"}));
   sub->add_option("--run-one", o->run_one, "internal: run one configuration THREADS:ORDER:TILE_SIZE")
       ->group("");
+  sub->add_option_function<std::string>(
+         "--memory-limit", [o](const std::string& text) {
+           try {
+             o->common.memory_limit = parse_byte_size(text);
+           } catch (const UsageError& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "run every configuration under this limit, as bc0 and reconstruct do: the two-pass read, "
+         "and for tiled ones the tile store with its read-backs (e.g. 512M)")
+      ->type_name("SIZE");
   // Not the common --threads: here it is a list.
   sub->add_option("--report", o->common.report_path, "write every configuration's figures as JSON");
   sub->add_flag("--quiet,-q", o->common.quiet, "print nothing but the table and errors");

@@ -318,6 +318,14 @@ TEST(CliErrors, CheckComparesConfigurations) {
   EXPECT_EQ(configurations, 4u) << json;
   r = run("check " + in + " --tile-sizes 0,0.8 --threads 1,2 --shuffle 0 -q");
   EXPECT_EQ(r.code, 0) << r.err;
+  // Under a memory limit: the two-pass read, and the tile store with every triangulation read back.
+  r = run("check " + in + " --tile-sizes 0,0.8 --shuffle 1 --memory-limit 64K -q --report " + dir() + "/check_limit.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::ifstream limited(dir() + "/check_limit.json");
+  const std::string limited_json((std::istreambuf_iterator<char>(limited)), {});
+  EXPECT_NE(limited_json.find("\"agree\": true"), std::string::npos) << limited_json;
+  EXPECT_NE(limited_json.find("\"memory_limit_bytes\": 65536"), std::string::npos) << limited_json;
+  EXPECT_EQ(run("check " + in + " --memory-limit 2X").code, 2);
   r = run("check " + dir() + "/missing.xyz -q");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(lines(r.err), 1) << r.err;
