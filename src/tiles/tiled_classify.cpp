@@ -175,6 +175,9 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   UnionFind outside_sets(base[nt]);
   {
     std::vector<std::pair<Triple, std::uint32_t>> all;
+    std::size_t total = 0;
+    for (const auto& list : shared) total += list.size();
+    all.reserve(total);
     for (std::size_t i = 0; i < nt; ++i) {
       for (const auto& [f, p] : shared[i]) all.push_back({f, base[i] + p});
       std::vector<std::pair<Triple, std::uint32_t>>().swap(shared[i]);
