@@ -13,12 +13,9 @@ namespace ishape::cli {
 
 namespace {
 TriangleId triangle_of(const FlatDt3& dt, const std::array<VertexId, 3>& v) {
-  const std::array<VertexId, 2> ab{v[0], v[1]};
-  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
-  if (e != dt.edge_v.end() && *e == ab)
-    for (TriangleId t : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
-      if (dt.tri_v[t] == v) return t;
-  throw std::logic_error("tiles: a BC0 triangle is not in the stitched triangulation");
+  const TriangleId t = find_triangle(dt, v);
+  if (t == kNone) throw std::logic_error("tiles: a BC0 triangle is not in the stitched triangulation");
+  return t;
 }
 // The work directory of a tiled run: the given one, or a new temporary one; the tile files go at
 // the end unless kept (and, for a given directory, stay when the run fails, for --resume).

@@ -40,12 +40,6 @@ std::vector<VertexId> non_manifold_vertices(const LabelState3d& s) {
   return out;
 }
 
-EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b) {
-  const std::array<VertexId, 2> key{std::min(a, b), std::max(a, b)};
-  const auto it = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), key);
-  return it != dt.edge_v.end() && *it == key ? EdgeId(it - dt.edge_v.begin()) : kNone;
-}
-
 std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::uint8_t> wall,
                                         std::vector<std::uint32_t>* depth) {
   const CellId nc = dt.num_cells();

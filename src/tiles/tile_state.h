@@ -38,13 +38,9 @@ inline TriangleId find_triangle(const Tile& t, const Triple& g) {
     if (it == ids.end() || *it != g[k]) throw std::logic_error("tiled BC0: a triangle's vertex is missing in its tile");
     l[k] = VertexId(it - ids.begin());
   }
-  const FlatDt3& dt = t.td.dt;
-  const std::array<VertexId, 2> ab{l[0], l[1]};
-  const auto e = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), ab);
-  if (e != dt.edge_v.end() && *e == ab)
-    for (TriangleId u : dt.triangles_around(EdgeId(e - dt.edge_v.begin())))
-      if (dt.tri_v[u] == l) return u;
-  throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
+  const TriangleId u = ishape::find_triangle(t.td.dt, l);
+  if (u == kNone) throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
+  return u;
 }
 
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ishape/core/errors.h"
+#include "ishape/synth/curves2d.h"
 #include "test_paths.h"
 
 namespace ishape {
@@ -148,10 +149,7 @@ TEST(ReadPoints, LargeFilesStreamAcrossBlockBoundaries) {
   // much text; both must read back exactly.
   std::vector<Point3> pts;
   std::uint64_t s = 99;
-  auto u = [&] {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
+  auto u = [&] { return synth::uniform01(s); };
   for (int i = 0; i < 250000; ++i) pts.push_back({u(), u(), u() * 1e-3});
   const std::string dir = test::temp_dir("large_files");
   for (const char* name : {"/big.ply", "/big.xyz"}) {
@@ -264,10 +262,7 @@ TEST(ReadPointsExternal, EqualsTheInMemoryReadOnEveryFormat) {
   // values repeated across many points (slab bounds fall on them).
   std::vector<Point3> pts;
   std::uint64_t s = 7;
-  auto u = [&] {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return double(s >> 11) * 0x1.0p-53;
-  };
+  auto u = [&] { return synth::uniform01(s); };
   for (int i = 0; i < 3000; ++i) pts.push_back({std::floor(u() * 40) - 20, u() - 0.5, u()});
   for (int i = 0; i < 300; ++i) pts.push_back(pts[std::size_t(u() * 3000)]);
   pts.push_back({-0.0, 0.0, -0.0});

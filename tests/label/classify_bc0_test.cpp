@@ -13,6 +13,7 @@
 #include "ishape/synth/curves2d.h"
 #include "ishape/synth/vertex_variants.h"
 #include "test_paths.h"
+#include "expect_same_classes.h"
 
 namespace ishape {
 
@@ -92,13 +93,8 @@ namespace {
 void expect_same_as_reference(const FlatDt3& dt, std::span<const TriangleId> bc, const std::string& what) {
   const Bc0Classification a = classify_bc0(dt, bc), b = test::classify_bc0_reference(dt, bc);
   EXPECT_EQ(a.outside, b.outside) << what;
-  EXPECT_EQ(a.triangle_deflated, b.triangle_deflated) << what;
   EXPECT_EQ(a.edge_deflated, b.edge_deflated) << what;
-  EXPECT_EQ(a.umbrellas, b.umbrellas) << what;
-  EXPECT_EQ(a.outside_groups, b.outside_groups) << what;
-  EXPECT_EQ(a.deflated_components, b.deflated_components) << what;
-  EXPECT_EQ(a.closed_components, b.closed_components) << what;
-  EXPECT_EQ(a.deflated_vertices, b.deflated_vertices) << what;
+  test::expect_same_classes(a, b, what);
 }
 void expect_same_for_both_kinds(std::vector<Point3> raw, const std::string& what) {
   const FlatDt3 dt = delaunay_3d(canonicalize(std::move(raw), 3).points);

@@ -16,6 +16,7 @@
 #include "ishape/synth/surface_sample.h"
 #include "ishape/synth/vertex_variants.h"
 #include "ishape/tiles/tile_delaunay.h"
+#include "expect_same_classes.h"
 #include "test_paths.h"
 
 namespace ishape {
@@ -47,17 +48,7 @@ void expect_classes_equal(const TiledBc0& tiled, const Reference& ref, const std
   for (TriangleId t = 0; t < ref.dt.num_triangles(); ++t)
     if (std::binary_search(ref.bc0.begin(), ref.bc0.end(), ref.dt.tri_v[t])) bc.push_back(t);
   std::sort(bc.begin(), bc.end(), [&](TriangleId a, TriangleId b) { return ref.dt.tri_v[a] < ref.dt.tri_v[b]; });
-  const Bc0Classification want = classify_bc0(ref.dt, bc);
-  const Bc0Classification& got = tiled.classes;
-  EXPECT_EQ(got.triangle_deflated, want.triangle_deflated) << what;
-  EXPECT_EQ(got.umbrellas, want.umbrellas) << what;
-  EXPECT_EQ(got.outside_groups, want.outside_groups) << what;
-  EXPECT_EQ(got.outside_cells, want.outside_cells) << what;
-  EXPECT_EQ(got.deflated_triangles, want.deflated_triangles) << what;
-  EXPECT_EQ(got.deflated_edges, want.deflated_edges) << what;
-  EXPECT_EQ(got.deflated_vertices, want.deflated_vertices) << what;
-  EXPECT_EQ(got.deflated_components, want.deflated_components) << what;
-  EXPECT_EQ(got.closed_components, want.closed_components) << what;
+  test::expect_same_classes(tiled.classes, classify_bc0(ref.dt, bc), what);
   EXPECT_EQ(tiled.delaunay_cells, ref.dt.num_cells()) << what;
   EXPECT_EQ(tiled.delaunay_triangles, ref.dt.num_triangles()) << what;
   EXPECT_EQ(tiled.delaunay_edges, ref.dt.num_edges()) << what;

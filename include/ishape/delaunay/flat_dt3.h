@@ -1,5 +1,6 @@
 // include/ishape/delaunay/flat_dt3.h
 #pragma once
+#include <algorithm>
 #include <array>
 #include <span>
 #include <vector>
@@ -60,6 +61,21 @@ struct FlatDt3 {
     return tri_v[a] < tri_v[b];
   }
 };
+
+// The edge (a, b), a != b, of the triangulation, or kNone (binary search: edges are sorted).
+inline EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b) {
+  const std::array<VertexId, 2> key{std::min(a, b), std::max(a, b)};
+  const auto it = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), key);
+  return it != dt.edge_v.end() && *it == key ? EdgeId(it - dt.edge_v.begin()) : kNone;
+}
+// The finite triangle with these vertices (ascending), or kNone: among those around its first edge.
+inline TriangleId find_triangle(const FlatDt3& dt, const std::array<VertexId, 3>& v) {
+  const EdgeId e = find_edge(dt, v[0], v[1]);
+  if (e != kNone)
+    for (TriangleId t : dt.triangles_around(e))
+      if (dt.tri_v[t] == v) return t;
+  return kNone;
+}
 
 // Delaunay triangulation of canonical 3D points (sorted, distinct). `threads` > 1 uses CGAL's
 // parallel insertion (TBB); the triangulation is the same. Throws InputError when fewer than 4

@@ -61,9 +61,6 @@ std::vector<FanStatus> fan_statuses(const FlatDt3& dt, std::span<const TriangleI
 // The surface vertices whose surface triangles are not one closed fan, ascending.
 std::vector<VertexId> non_manifold_vertices(const LabelState3d& s);
 
-// The edge (a, b), a != b, of the triangulation, or kNone.
-EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b);
-
 // The outside of a wall set: cells reachable from the infinite cells without crossing a wall
 // triangle (infinite triangles are never walls). With `depth`, also each outside cell's number of
 // crossings from the infinite cells (0 for them; kNone for cells not outside).
