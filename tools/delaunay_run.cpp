@@ -146,6 +146,9 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"closure_rounds", tiled.closure_rounds},
                 {"closure_messages", tiled.messages},
                 {"closure_work_relative_to_one_tile", 1.0}};
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& [name, s] : tiled.phase_seconds) phases[name] = s;
+  run.tiling["phase_seconds"] = phases;
   if (store) {
     run.tiling["work_dir"] = work->keep() ? nlohmann::json(work->path()) : nlohmann::json(nullptr);
     run.tiling["tiles_resumed"] = tiled.resumed;

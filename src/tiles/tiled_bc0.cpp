@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -168,6 +169,14 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   r.grid_tiles = grid_id;
   std::sort(r.grid_tiles.begin(), r.grid_tiles.end());
 
+  // Seconds per phase, for the report.
+  auto phase_start = std::chrono::steady_clock::now();
+  auto end_phase = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    r.phase_seconds.push_back({name, std::chrono::duration<double>(now - phase_start).count()});
+    phase_start = now;
+  };
+
   // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
   std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
   std::mutex progress_mutex;
@@ -231,6 +240,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
   r.resumed = resumed, r.recomputed = recomputed;
 
+  end_phase("triangulations");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
   std::vector<std::pair<double, Triple>> all;
@@ -249,6 +259,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   }
   std::vector<std::pair<double, Triple>>().swap(all);
 
+  end_phase("kruskal");
   // 4: closure rounds.
   for (;;) {
     bool any = false;
@@ -296,6 +307,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   }
 
+  end_phase("closure");
   // The result, and every cell once (from the tile owning its smallest vertex).
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     Tile& t = tiles[i];
@@ -323,8 +335,12 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     unload(t);
   }
   std::sort(r.triangles.begin(), r.triangles.end());
+  end_phase("gathering");
   // 5: the classification, tile by tile.
-  if (options.classify) classify_tiles(tiles, grid_id, tile_of, points, options, reloads, r);
+  if (options.classify) {
+    classify_tiles(tiles, grid_id, tile_of, points, options, reloads, r);
+    end_phase("classification");
+  }
   r.reloads = reloads;
   return r;
 }

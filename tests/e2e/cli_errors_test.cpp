@@ -244,6 +244,8 @@ TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   const std::string report = slurp(dir() + "/wd.json");
   EXPECT_NE(report.find("\"tiles_resumed\": 25"), std::string::npos) << report;
   EXPECT_NE(report.find("\"tiles_recomputed\": 2"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"phase_seconds\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"classification\""), std::string::npos) << report;  // bc0: tile by tile
   EXPECT_FALSE(std::filesystem::exists(work));  // a completed run removes its files unless kept
   // A memory limit so small that every triangulation is read back: the same file.
   const std::string limited = dir() + "/wd_limited.ply";

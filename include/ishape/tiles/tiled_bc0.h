@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ishape/label/classify_bc0.h"
@@ -90,6 +91,9 @@ struct TiledBc0 {
   // outside_groups per vertex, and every count; `outside` and `edge_deflated` stay empty.
   Bc0Classification classes;
   std::size_t delaunay_cells = 0, delaunay_triangles = 0, delaunay_edges = 0;  // with classify
+  // Wall-clock seconds of the phases: triangulations, kruskal, closure, gathering (the result and
+  // the cells), classification (with classify).
+  std::vector<std::pair<std::string, double>> phase_seconds;
 };
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);
