@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <thread>
 
@@ -75,7 +76,13 @@ bool show_progress(const CommonOptions& opts) {
 
 PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common) {
   timer.start("read");
-  if (common.memory_limit == 0) {
+  // The two-pass read needs a file it can read twice (not a pipe).
+  std::error_code ec;
+  const bool twice = common.memory_limit > 0 && std::filesystem::is_regular_file(path, ec);
+  if (common.memory_limit > 0 && !twice && !common.quiet && std::filesystem::exists(path, ec))
+    std::fprintf(stderr, "ishape: %s is not a regular file: read in one pass, in memory (--memory-limit "
+                 "reads a file twice)\n", path.c_str());
+  if (!twice) {
     PointSet set = with_file(path, [&] { return read_points(path); });
     timer.stop();
     return set;

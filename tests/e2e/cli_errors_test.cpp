@@ -1,6 +1,9 @@
 // The command line on good and bad input: documented exit codes, a one-line error naming the
 // file, and no output file left behind.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -8,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "ishape/synth/curves2d.h"
 #include "test_paths.h"
@@ -295,6 +299,30 @@ TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit
   EXPECT_NE(tiny.err.find("went above --memory-limit 0 MB"), std::string::npos) << tiny.err;
   EXPECT_EQ(slurp(one), slurp(roomy));
   EXPECT_EQ(slurp(one), slurp(roomy));
+}
+
+TEST(CliErrors, AMemoryLimitOnAPipeReadsItOnce) {
+  // The two-pass read cannot read a pipe twice: one pass, said in one line, the same result.
+  std::string pts;
+  std::uint64_t seed = 5;
+  for (int i = 0; i < 300 * 3; ++i) pts += std::to_string(synth::uniform01(seed)) + (i % 3 == 2 ? "\n" : " ");
+  const std::string in = file("pipe_source.xyz", pts), fifo = dir() + "/pipe.xyz";
+  ASSERT_EQ(run("bc0 " + in + " -o " + dir() + "/pipe_file.ply -q").code, 0);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << pts; });
+  const Result r = run("bc0 " + fifo + " -o " + dir() + "/pipe_fifo.ply --memory-limit 1G");
+  // Should the run not have opened the pipe, a reader of our own lets the writer finish (what it
+  // writes fits in the pipe's buffer).
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  writer.join();
+  if (fd >= 0) ::close(fd);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("is not a regular file: read in one pass"), std::string::npos) << r.err;
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  EXPECT_EQ(slurp(dir() + "/pipe_file.ply"), slurp(dir() + "/pipe_fifo.ply"));
 }
 
 TEST(CliErrors, CheckComparesConfigurations) {
