@@ -94,6 +94,12 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
       std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s, %.0f MB in use\n", done, total,
                    double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
     };
+  if (show_progress(common))
+    options.phase_started = [&](const char* phase) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+      std::fprintf(stderr, "ishape: tiles: %s (at %.1f s, %.0f MB in use)\n", phase, s,
+                   double(current_rss_bytes()) / 1e6);
+    };
   timer.start("tiles");
   const TileGrid grid = make_tile_grid(bounding_box(points.points), tile_size);
   if (kind == Bc0Kind::greedy && grid.size() > 1)

@@ -171,10 +171,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
 
   // Seconds per phase, for the report.
   auto phase_start = std::chrono::steady_clock::now();
-  auto end_phase = [&](const char* name) {
+  auto end_phase = [&](const char* name, const char* next) {
     const auto now = std::chrono::steady_clock::now();
     r.phase_seconds.push_back({name, std::chrono::duration<double>(now - phase_start).count()});
     phase_start = now;
+    if (next && options.phase_started) options.phase_started(next);
   };
 
   // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
@@ -248,7 +249,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
   r.resumed = resumed, r.recomputed = recomputed;
 
-  end_phase("triangulations");
+  end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
   std::vector<std::pair<double, Triple>> all;
@@ -267,7 +268,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   }
   std::vector<std::pair<double, Triple>>().swap(all);
 
-  end_phase("kruskal");
+  end_phase("kruskal", "closure");
   // 4: closure rounds.
   for (;;) {
     bool any = false;
@@ -315,7 +316,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   }
 
-  end_phase("closure");
+  end_phase("closure", "gathering");
   // The result, and every cell once (from the tile owning its smallest vertex).
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     Tile& t = tiles[i];
@@ -343,11 +344,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     unload(t);
   }
   std::sort(r.triangles.begin(), r.triangles.end());
-  end_phase("gathering");
+  end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
   if (options.classify) {
     classify_tiles(tiles, grid_id, tile_of, points, options, reloads, r);
-    end_phase("classification");
+    end_phase("classification", nullptr);
   }
   r.reloads = reloads;
   return r;

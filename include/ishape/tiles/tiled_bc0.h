@@ -30,6 +30,9 @@ struct TilingOptions {
   bool resume = false;  // reuse the store's intact files of this run; damaged ones are recomputed
   std::size_t keep_bytes = std::numeric_limits<std::size_t>::max();
   std::function<void(const std::string&)> notice;  // one line per recomputed damaged file
+  // Called as each phase after the triangulations begins: "kruskal", "closure", "gathering",
+  // "classification" (for progress lines).
+  std::function<void(const char* phase)> phase_started;
   // > 0: the tiles processed at once are as many as fit in this many bytes by the estimate
   // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads).
   std::uint64_t flight_bytes = 0;
