@@ -1,4 +1,5 @@
-// Tiled local BC0: certified tiles, local Kruskal candidates, global Kruskal, closure rounds.
+// Tiled local BC0: certified tiles, local Kruskal candidates, global Kruskal, closure rounds (and
+// then, on request, the classification: tiled_classify.cpp).
 #include "ishape/tiles/tiled_bc0.h"
 
 #include <tbb/blocked_range.h>

@@ -72,7 +72,8 @@ TileGrid make_tile_grid(const Box3& box, double tile_size);
 //  4. closure rounds: each tile closes the triangles it owns (for each edge, its two
 //     smallest-key triangles, from the exact star it holds) and sends the ones owned by other
 //     tiles to them; rounds repeat until no tile sends anything. Every BC0 triangle is closed
-//     once, by its owner, so the closure work equals a one-tile run's.
+//     once, by its owner, so the closure work equals a one-tile run's;
+//  5. with options.classify, BC0's classification tile by tile (TiledBc0::classes).
 // Tiles run in parallel on TBB's threads (limit them with tbb::global_control).
 struct TiledBc0 {
   std::vector<std::array<VertexId, 3>> triangles;   // BC0, vertex ids ascending, sorted
