@@ -16,6 +16,7 @@
 #include "ishape/core/process_info.h"
 #include "ishape/delaunay/flat_dt2.h"
 #include "ishape/delaunay/flat_dt3.h"
+#include "ishape/label/classify_bc0.h"
 #include "ishape/recon2d/bc0_2d.h"
 #include "ishape/recon2d/reconstruct2d.h"
 #include "ishape/recon3d/reconstruct3d.h"
@@ -61,16 +62,29 @@ int run_one(const CheckOptions& o, int threads, int order, double tile_size) {
     common.tile_size = tile_size;
     common.quiet = true;
     common.memory_limit = o.common.memory_limit;  // the tile store and its read-backs, as a user's run
-    const DelaunayRun run = delaunay_run(points, common, kind, o.input, timer);
+    // Tiled: BC0 classified tile by tile as ishape bc0 does it, and stitched for the surface.
+    const DelaunayRun run = delaunay_run(points, common, kind, o.input, timer, true, true);
     const FlatDt3& dt = run.dt;
     Reconstruct3dOptions options;
     options.bc0 = kind;
     if (run.bc0) options.given_bc0 = &*run.bc0;
     const Reconstruction3d r = reconstruct_3d(dt, options, timer);
-    for (TriangleId t : r.bc0) {
-      const auto& v = dt.tri_v[t];
-      bc0.add(std::array<Point3, 3>{P[v[0]], P[v[1]], P[v[2]]});
+    // BC0 with its classification (what ishape bc0 writes): each triangle with its deflated
+    // flag, each vertex with its umbrellas.
+    std::vector<std::array<VertexId, 3>> triples = run.bc0_triples;
+    Bc0Classification classes;
+    if (run.classes) {
+      classes = *run.classes;
+    } else {
+      classes = classify_bc0(dt, r.bc0);
+      for (TriangleId t : r.bc0) triples.push_back(dt.tri_v[t]);
     }
+    for (std::size_t k = 0; k < triples.size(); ++k) {
+      const auto& v = triples[k];
+      bc0.add_labelled(std::array<Point3, 3>{P[v[0]], P[v[1]], P[v[2]]}, classes.triangle_deflated[k]);
+    }
+    for (VertexId v = 0; v < classes.umbrellas.size(); ++v)
+      bc0.add_labelled(std::array<Point3, 1>{P[v]}, 1000 + classes.umbrellas[v]);
     for (const auto& f : r.faces) surface.add_oriented(std::array<Point3, 3>{P[f[0]], P[f[1]], P[f[2]]});
     bc0_count = r.bc0.size(), surface_count = r.faces.size();
   } else {

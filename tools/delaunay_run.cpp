@@ -47,7 +47,7 @@ class WorkDir {
 }  // namespace
 
 DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
-                         const std::string& input, StageTimer& timer, bool stitch) {
+                         const std::string& input, StageTimer& timer, bool stitch, bool classify) {
   DelaunayRun run;
   // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
   // tiles, a quarter of the limit for the tiles in flight, one per thread (half stays for kept
@@ -81,7 +81,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   TilingOptions options;
   options.tile_size = tile_size;
   options.keep_cells = stitch;
-  options.classify = !stitch;
+  options.classify = classify || !stitch;
   options.flight_bytes = flight_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
@@ -130,7 +130,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     for (const auto& v : tiled.triangles) bc0.push_back(triangle_of(run.dt, v));
     std::sort(bc0.begin(), bc0.end());
     run.bc0 = std::move(bc0);
-  } else {
+  }
+  if (options.classify) {
     run.bc0_triples = std::move(tiled.triangles);
     run.classes = std::move(tiled.classes);
     run.cells = tiled.delaunay_cells, run.triangles = tiled.delaunay_triangles, run.edges = tiled.delaunay_edges;

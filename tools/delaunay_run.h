@@ -27,8 +27,11 @@ struct DelaunayRun {
 // Stages "delaunay" (in core) or "tiles" and "stitch" (tiled). A tiled run with --bc0 greedy and
 // more than one tile is a usage error: the greedy BC0 is the one-tile reference.
 // With `stitch` false (ishape bc0), a tiled run classifies BC0 tile by tile instead of stitching
-// the triangulation, so the whole triangulation is never in memory.
+// the triangulation, so the whole triangulation is never in memory; with `classify` (ishape
+// check) a stitched tiled run classifies tile by tile too. Tiled runs that classify set
+// bc0_triples and classes.
 DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
-                         const std::string& input, StageTimer& timer, bool stitch = true);
+                         const std::string& input, StageTimer& timer, bool stitch = true,
+                         bool classify = false);
 
 }  // namespace ishape::cli

@@ -30,3 +30,19 @@ TEST(CanonicalPoints, NearlyEqualPointsStayDistinct) {
 }
 
 }  // namespace ishape
+
+#include "ishape/core/canonical_hash.h"
+
+namespace ishape {
+TEST(SimplexSetHash, LabelsCountAndOrderDoesNot) {
+  const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0}, d{0, 0, 1};
+  SimplexSetHash x, y, z, w;
+  x.add_labelled(std::array<Point3, 3>{a, b, c}, 0), x.add_labelled(std::array<Point3, 3>{a, b, d}, 1);
+  y.add_labelled(std::array<Point3, 3>{d, a, b}, 1), y.add_labelled(std::array<Point3, 3>{c, b, a}, 0);
+  z.add_labelled(std::array<Point3, 3>{a, b, c}, 1), z.add_labelled(std::array<Point3, 3>{a, b, d}, 0);
+  w.add(std::array<Point3, 3>{a, b, c}), w.add(std::array<Point3, 3>{a, b, d});
+  EXPECT_EQ(x.value(), y.value());  // the same labelled set in another order
+  EXPECT_NE(x.value(), z.value());  // the labels swapped
+  EXPECT_NE(x.value(), w.value());  // labelled or not
+}
+}  // namespace ishape

@@ -39,6 +39,18 @@ class SimplexSetHash {
     sum_ += h;
     ++count_;
   }
+  // A simplex with a label (a class such as BC0's deflated flag or a vertex's umbrellas): the
+  // same set with other labels hashes differently.
+  template <std::size_t K>
+  void add_labelled(std::array<Point3, K> vertices, std::uint64_t label) {
+    std::sort(vertices.begin(), vertices.end(),
+              [](const Point3& a, const Point3& b) { return lex_less(a, b); });
+    std::uint64_t h = mix(0xa4093822299f31d0ull ^ K ^ (label << 8));
+    for (const Point3& p : vertices)
+      for (double c : {p.x, p.y, p.z}) h = mix(h ^ std::bit_cast<std::uint64_t>(c + 0.0));
+    sum_ += h;
+    ++count_;
+  }
   std::uint64_t value() const { return sum_; }
   std::uint64_t count() const { return count_; }
 
