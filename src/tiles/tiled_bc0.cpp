@@ -184,16 +184,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
   std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
-  // Largest tiles first, each worker taking the next one, so that no large tile starts last and
-  // leaves the other workers idle (the results do not depend on the order).
-  std::vector<std::size_t> by_size(tiles.size());
-  for (std::size_t i = 0; i < by_size.size(); ++i) by_size[i] = i;
-  std::stable_sort(by_size.begin(), by_size.end(),
-                   [&](std::size_t a, std::size_t b) { return tiles[a].owned.size() > tiles[b].owned.size(); });
-  std::atomic<std::size_t> next_tile = 0;
-  arena.execute([&] { tbb::parallel_for(0, in_flight, [&](int) {
-    for (std::size_t k; (k = next_tile++) < by_size.size();) {
-      const std::size_t i = by_size[k];
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
       Tile& t = tiles[i];
       bool done = false;
       if (options.store && options.resume) {
