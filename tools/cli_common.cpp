@@ -32,17 +32,22 @@ void add_common_options(CLI::App& app, CommonOptions& opts) {
   app.add_flag("--resume", opts.resume,
                "tiled runs: reuse the intact tile files of the same run in --work-dir (damaged ones "
                "are recomputed)");
+  add_memory_limit_option(app, opts.memory_limit,
+                          "read the input in two passes through sorted slabs on disk (never the raw input "
+                          "in memory); tiled runs: keep at most half of this in tile triangulations, the "
+                          "rest in the store (e.g. 2G, 512M)");
+}
+
+void add_memory_limit_option(CLI::App& app, std::uint64_t& bytes, const std::string& help) {
   app.add_option_function<std::string>(
-         "--memory-limit", [&opts](const std::string& s) {
+         "--memory-limit", [&bytes](const std::string& s) {
            try {
-             opts.memory_limit = parse_byte_size(s);
+             bytes = parse_byte_size(s);
            } catch (const UsageError& e) {
              throw CLI::ValidationError(e.what());
            }
          },
-         "read the input in two passes through sorted slabs on disk (never the raw input in "
-         "memory); tiled runs: keep at most half of this in tile triangulations, the rest in the "
-         "store (e.g. 2G, 512M)")
+         help)
       ->type_name("SIZE");
 }
 

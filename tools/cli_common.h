@@ -54,6 +54,8 @@ int worker_threads(const CommonOptions& opts);
 bool show_progress(const CommonOptions& opts);
 
 void add_common_options(CLI::App& app, CommonOptions& opts);
+// --memory-limit SIZE (parse_byte_size) into `bytes`.
+void add_memory_limit_option(CLI::App& app, std::uint64_t& bytes, const std::string& help);
 
 // Runs f; an InputError it throws is rethrown with `path: ` in front, so every message about the
 // input names the file.

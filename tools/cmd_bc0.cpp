@@ -65,12 +65,11 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   Bc0Result3d r;
   std::size_t spanning = 0;
   // Faces as vertex triples, in ascending order, each with its deflated flag.
-  std::vector<std::array<VertexId, 3>> faces;
-  std::vector<std::uint8_t> deflated;
+  MeshOutput mesh;
   if (run.classes) {  // from the tiles: already in triple order
-    faces = std::move(run.bc0_triples);
+    mesh.faces = std::move(run.bc0_triples);
     r.classes = std::move(*run.classes);
-    deflated = r.classes.triangle_deflated;
+    mesh.face_values = r.classes.triangle_deflated;
     spanning = run.spanning;
   } else {
     r = bc0_3d(dt, kind, timer);
@@ -81,17 +80,15 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return dt.tri_v[r.triangles[a]] < dt.tri_v[r.triangles[b]];
     });
-    for (std::size_t k : order) faces.push_back(dt.tri_v[r.triangles[k]]), deflated.push_back(r.classes.triangle_deflated[k]);
+    for (std::size_t k : order)
+      mesh.faces.push_back(dt.tri_v[r.triangles[k]]), mesh.face_values.push_back(r.classes.triangle_deflated[k]);
   }
-  const std::size_t bc0_count = faces.size();
+  const std::size_t bc0_count = mesh.faces.size();
 
   timer.start("write");
-  MeshOutput mesh;
   mesh.face_property = "deflated";
   mesh.vertex_property = "umbrellas";
   mesh.vertex_values = r.classes.umbrellas;
-  mesh.faces = std::move(faces);
-  mesh.face_values.assign(deflated.begin(), deflated.end());
   write_mesh(o.output, points, mesh);
   timer.stop();
 

@@ -216,17 +216,9 @@ Subcommand add_check(CLI::App& app) {
       ->check(CLI::IsMember({"local", "greedy"}));
   sub->add_option("--run-one", o->run_one, "internal: run one configuration THREADS:ORDER:TILE_SIZE")
       ->group("");
-  sub->add_option_function<std::string>(
-         "--memory-limit", [o](const std::string& text) {
-           try {
-             o->common.memory_limit = parse_byte_size(text);
-           } catch (const UsageError& e) {
-             throw CLI::ValidationError(e.what());
-           }
-         },
-         "run every configuration under this limit, as bc0 and reconstruct do: the two-pass read, "
-         "and for tiled ones the tile store with its read-backs (e.g. 512M)")
-      ->type_name("SIZE");
+  add_memory_limit_option(*sub, o->common.memory_limit,
+                          "run every configuration under this limit, as bc0 and reconstruct do: the "
+                          "two-pass read, and for tiled ones the tile store with its read-backs (e.g. 512M)");
   // Not the common --threads: here it is a list.
   sub->add_option("--report", o->common.report_path, "write every configuration's figures as JSON");
   sub->add_flag("--quiet,-q", o->common.quiet, "print nothing but the table and errors");

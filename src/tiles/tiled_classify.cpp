@@ -78,6 +78,8 @@ Quad global_quad(const Tile& t, CellId c, VertexId global_inf) {
   return g;
 }
 
+// Recomputed in each pass that needs it (three linear passes over the tile) rather than kept
+// between them: kept, it would be 5 bytes per local cell of every tile for the whole step.
 TileView view_of(const Tile& t, const Bc0Index& bc0) {
   const FlatDt3& dt = t.td.dt;
   TileView w;
