@@ -161,6 +161,26 @@ struct PointBuckets::Tree {
     if (d_first <= best.worst()) nearest(first, c, best, skip);
     if (d_second <= best.worst()) nearest(second, c, best, skip);
   }
+
+  // Whether a node with this bound is entered now.
+  static bool enter(double bound, const Search& s) {
+    return bound != std::numeric_limits<double>::infinity() && bound <= s.limit();
+  }
+
+  bool search(std::uint32_t at, Search& s, const Box3* skip) const {  // true: ended
+    const Node& node = nodes[at];
+    if (skip && skip->contains(node.box)) return false;
+    if (node.right == 0) {
+      for (std::uint32_t i = node.begin; i < node.end; ++i)
+        if (!(skip && skip->contains(xyz[i])) && s.visit(ids[i], xyz[i])) return true;
+      return false;
+    }
+    std::uint32_t first = at + 1, second = node.right;
+    double b_first = s.bound(nodes[first].box), b_second = s.bound(nodes[second].box);
+    if (b_second < b_first) std::swap(first, second), std::swap(b_first, b_second);
+    if (enter(b_first, s) && search(first, s, skip)) return true;  // the limit may fall meanwhile
+    return enter(b_second, s) && search(second, s, skip);
+  }
 };
 
 PointBuckets::~PointBuckets() = default;
@@ -196,6 +216,11 @@ bool PointBuckets::any_within_impl(const std::array<double, 3>& c, double r2, bo
   return !tree_->nodes.empty() && tree_->any_within(0, c, r2, accept, f, skip);
 }
 
+void PointBuckets::search(Search& s, const Box3* skip) const {
+  if (tree_->nodes.empty()) return;
+  if (Tree::enter(s.bound(tree_->nodes[0].box), s)) tree_->search(0, s, skip);
+}
+
 std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
                                   const Box3* skip) const {
   if (k == 0 || tree_->nodes.empty()) return 0;
@@ -214,7 +239,6 @@ PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : 
   for (int k = 0; k < 3; ++k) {
     dims_[k] = int(std::clamp(std::ceil(extent[k] / side), 1.0, 2048.0));
     step_[k] = extent[k] / dims_[k];
-    block_dims_[k] = (dims_[k] + 3) / 4;
   }
   const std::size_t nb = std::size_t(dims_[0]) * dims_[1] * dims_[2];
   std::vector<std::uint32_t> of(points.size());
@@ -231,7 +255,6 @@ PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : 
   const double inf = std::numeric_limits<double>::infinity();
   const Box3 empty{{inf, inf, inf}, {-inf, -inf, -inf}};
   tight_.assign(nb, empty);
-  block_tight_.assign(std::size_t(block_dims_[0]) * block_dims_[1] * block_dims_[2], empty);
   for (int i = 0; i < dims_[0]; ++i)
     for (int j = 0; j < dims_[1]; ++j)
       for (int k = 0; k < dims_[2]; ++k) {
@@ -242,8 +265,6 @@ PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : 
           const double c[3] = {p.x, p.y, p.z};
           for (int a = 0; a < 3; ++a) t.lo[a] = std::min(t.lo[a], c[a]), t.hi[a] = std::max(t.hi[a], c[a]);
         }
-        Box3& b = block_tight_[(std::size_t(i / 4) * block_dims_[1] + j / 4) * block_dims_[2] + k / 4];
-        for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], t.lo[a]), b.hi[a] = std::max(b.hi[a], t.hi[a]);
       }
   tree_ = std::make_unique<Tree>(points);
 }
@@ -269,6 +290,12 @@ double PointBuckets::box_distance2(const Box3& b, const std::array<double, 3>& c
 double PointBuckets::max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
   double v = 0;
   for (int k = 0; k < 3; ++k) v += n[k] * ((n[k] >= 0 ? b.hi[k] : b.lo[k]) - a[k]);
+  return v;
+}
+
+double PointBuckets::min_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
+  double v = 0;
+  for (int k = 0; k < 3; ++k) v += n[k] * ((n[k] >= 0 ? b.lo[k] : b.hi[k]) - a[k]);
   return v;
 }
 

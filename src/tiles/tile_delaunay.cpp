@@ -254,8 +254,18 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                    d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && take(q);
           };
           nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near, 16);
-          // The halo box's buckets hold only held points.
-          if (!violated) buckets.for_each_beyond({a.x, a.y, a.z}, u, margin, take_near, &halo);
+          // The halo box holds only held points.
+          const Vec av{a.x, a.y, a.z};
+          const double inf = std::numeric_limits<double>::infinity();
+          if (!violated)
+            buckets.search(
+                [&](const Box3& box) {
+                  return PointBuckets::max_plane_value(box, av, u) < -margin ||
+                                 PointBuckets::box_distance2(box, sure.center) > r2_sure
+                             ? inf
+                             : -inf;
+                },
+                [&] { return inf; }, [&](VertexId q, const Point3&) { return take_near(q); }, &halo);
         }
       }
       return !violated;
@@ -276,23 +286,30 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                 (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
     const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
     VertexId best = kNone;
-    double best_value = 0;
+    double best_value = std::numeric_limits<double>::infinity();
     on_plane.clear();
-    auto consider = [&](VertexId q) {  // returns |q − centre|²
+    // Offers q as the facet's neighbour; returns |q − centre|². A point within the rounding band
+    // of the plane is placed by exact predicates: beyond it, or in it inside or on the facet's
+    // circle (these come first), or not a violator.
+    auto consider = [&](VertexId q) {
       const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
       const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
       if (held(q) || height < -margin) return d2;
-      const double value = height <= margin ? -std::numeric_limits<double>::infinity() : (d2 - r2) / height;
-      if (height <= margin) on_plane.push_back({d2, q});
-      if (best == kNone || value < best_value) best = q, best_value = value;
+      double value = (d2 - r2) / std::max(height, std::numeric_limits<double>::min());
+      if (height <= margin) {
+        const int side = detail::hull_facet_side(p[0], p[1], p[2], points[q]);
+        if (side < 0) return d2;
+        if (side == 0) value = -std::numeric_limits<double>::infinity(), on_plane.push_back({d2, q});
+      }
+      if (best == kNone || value < best_value || (value == best_value && q < best)) best = q, best_value = value;
       return d2;
     };
     // The shell's points nearest the facet's circumcentre, until no farther one can win: a
     // point at distance ρ > r from it has value ≥ (ρ² − r²)/(|n|ρ), which exceeds the best
     // value once ρ passes the root of ρ² − value·|n|·ρ − r² = 0 (the best of the shell's 64
     // nearest otherwise: a sure violator, if not the deepest). Only when none lies beyond the
-    // plane, every point (which certifies the facet when there is none).
+    // plane, the best of all points (which certifies the facet when there is none).
     const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     const double nn = std::sqrt(n2);
     nearest_first(*shell, centre, std::numeric_limits<double>::infinity(), [&](VertexId q) {
@@ -301,7 +318,27 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       const double v = best_value * nn;
       return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
     }, 64);
-    if (best == kNone) buckets.for_each_beyond({a.x, a.y, a.z}, n, margin, [&](VertexId q) { consider(q); }, &halo);
+    if (best == kNone) {
+      // Branch and bound over the k-d tree, outside the halo box (all held). Over a box, the
+      // value (|q − centre|² − r²)/height is at least its smallest numerator over its largest
+      // height when that numerator is positive (no point of the box lies in the facet's
+      // circumball), at least its numerator over its smallest height when the box lies beyond
+      // the plane, and −∞ may occur otherwise; a box behind the plane holds no violator.
+      const Vec av{a.x, a.y, a.z};
+      buckets.search(
+          [&](const Box3& box) {
+            const double hi = PointBuckets::max_plane_value(box, av, n);
+            if (hi < -margin) return std::numeric_limits<double>::infinity();
+            const double numerator = PointBuckets::box_distance2(box, centre) - r2;
+            if (numerator > 0)
+              return std::min(numerator / std::max(hi, std::numeric_limits<double>::min()),
+                              std::numeric_limits<double>::max());
+            const double lo = PointBuckets::min_plane_value(box, av, n);
+            return lo > margin ? numerator / lo : -std::numeric_limits<double>::infinity();
+          },
+          [&] { return best == kNone ? std::numeric_limits<double>::infinity() : best_value; },
+          [&](VertexId q, const Point3&) { return consider(q), false; }, &halo);
+    }
     if (best == kNone) return true;
     if (best_value == -std::numeric_limits<double>::infinity()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's

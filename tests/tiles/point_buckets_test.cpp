@@ -1,8 +1,11 @@
 // The point index the tiles fetch from, against brute force: nearest points with and without a
-// skipped box, and "any point in this ball".
+// skipped box, "any point in this ball", and the branch-and-bound search (a hull facet's best
+// neighbour beyond its plane; every point beyond a plane; stopping early).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -91,6 +94,93 @@ TEST(PointBuckets, AnyWithinSeesEveryAcceptedPointOutsideTheSkippedBox) {
       // Stops at the first accepted point: true exactly when one exists.
       const bool odd = index.any_within(c, r2, [](VertexId v) { return v % 2 == 1; }, skipping ? &skip : nullptr);
       EXPECT_EQ(odd, std::any_of(expected.begin(), expected.end(), [](VertexId v) { return v % 2 == 1; }));
+    }
+  }
+}
+
+double plane_value(const Point3& p, const Vec& a, const Vec& n) {
+  return n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]);
+}
+
+TEST(PointBuckets, SearchFindsTheLeastValueBeyondAPlane) {
+  // value(q) = (|q − c|² − r²) / height(q) over the points beyond the plane (height > 0): the
+  // point a hull facet's global neighbour would be. Lower bound over a box: the least numerator
+  // over the largest height when that numerator is positive, over the least height when the box
+  // lies beyond the plane, −∞ otherwise; +∞ behind the plane.
+  const std::vector<Point3> p = cloud(4000, 13);
+  const PointBuckets index(p);
+  const Box3 skip{{-0.4, -0.4, -0.4}, {0.3, 0.3, 0.3}};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int q = 0; q < 300; ++q) {
+    const Vec a{u(rng), u(rng), u(rng)}, n{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)};
+    const double r2 = std::pow(u(rng), 2);
+    for (bool skipping : {false, true}) {
+      const Box3* s = skipping ? &skip : nullptr;
+      VertexId expected = kNone;
+      double expected_value = inf;
+      for (VertexId v = 0; v < p.size(); ++v) {
+        const double h = plane_value(p[v], a, n);
+        if (h <= 0 || (s && s->contains(p[v]))) continue;
+        const double value = (d2(p[v], c) - r2) / h;
+        if (value < expected_value) expected = v, expected_value = value;
+      }
+      VertexId best = kNone;
+      double best_value = inf;
+      std::size_t visited = 0;
+      index.search(
+          [&](const Box3& box) {
+            const double hi = PointBuckets::max_plane_value(box, a, n), lo = PointBuckets::min_plane_value(box, a, n);
+            if (hi <= 0) return inf;
+            const double numerator = PointBuckets::box_distance2(box, c) - r2;
+            if (numerator > 0) return numerator / hi;
+            return lo > 0 ? numerator / lo : -inf;
+          },
+          [&] { return best_value; },
+          [&](VertexId v, const Point3& x) {
+            ++visited;
+            EXPECT_EQ(x, p[v]);
+            EXPECT_FALSE(s && s->contains(x));
+            const double h = plane_value(x, a, n);
+            if (h <= 0) return false;
+            const double value = (d2(x, c) - r2) / h;
+            if (value < best_value || (value == best_value && v < best)) best = v, best_value = value;
+            return false;
+          },
+          s);
+      EXPECT_EQ(best, expected) << "query " << q;
+      if (expected != kNone) {
+        EXPECT_EQ(best_value, expected_value);
+      }
+      EXPECT_LT(visited, p.size());  // the bounds prune
+    }
+  }
+}
+
+TEST(PointBuckets, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAsked) {
+  const std::vector<Point3> p = cloud(3000, 19);
+  const PointBuckets index(p);
+  const Box3 skip{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int q = 0; q < 100; ++q) {
+    const Vec a{u(rng), u(rng), u(rng)}, n{u(rng), u(rng), u(rng)};
+    std::vector<VertexId> beyond, expected;
+    auto bound = [&](const Box3& box) { return PointBuckets::max_plane_value(box, a, n) < 0 ? inf : -inf; };
+    index.search(bound, [&] { return inf; }, [&](VertexId v, const Point3& x) {
+      if (plane_value(x, a, n) >= 0) beyond.push_back(v);
+      return false;
+    }, &skip);
+    for (VertexId v = 0; v < p.size(); ++v)
+      if (plane_value(p[v], a, n) >= 0 && !skip.contains(p[v])) expected.push_back(v);
+    std::sort(beyond.begin(), beyond.end());
+    EXPECT_EQ(beyond, expected);
+    std::size_t calls = 0;
+    index.search(bound, [&] { return inf; }, [&](VertexId, const Point3&) { return ++calls == 5; }, &skip);
+    if (expected.size() >= 5) {
+      EXPECT_EQ(calls, 5u);
     }
   }
 }

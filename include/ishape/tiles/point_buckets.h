@@ -31,9 +31,9 @@ struct Box3 {
 Box3 bounding_box(std::span<const Point3> points);
 
 // The points in a fine grid of buckets (about `per_bucket` points each on average over the
-// bounding box), each bucket with the tight box of its points, and blocks of 4x4x4 buckets with
-// theirs: what the tiles' halo certification asks, "which points may lie in this ball, or beyond
-// this plane?", answered conservatively (a superset) without scanning every point.
+// bounding box), each bucket with the tight box of its points, and a k-d tree over them: what the
+// tiles' halo certification asks, "which points may lie in this ball, which are nearest, which
+// is the best beyond this plane?", answered conservatively without scanning every point.
 class PointBuckets {
  public:
   PointBuckets(std::span<const Point3> points, double per_bucket = 16);
@@ -46,11 +46,6 @@ class PointBuckets {
   // f returns true (if it returns bool).
   template <class F>
   void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
-  // Calls f(id) for every point q whose value n·(q − a) may be at least -margin, except points
-  // of buckets that lie inside `skip` (when given); stops when f returns true (if it returns bool).
-  template <class F>
-  void for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin, F&& f,
-                       const Box3* skip = nullptr) const;
   // The k points nearest to `center`, nearest first (ties by id), into ids and squared
   // distances, leaving out the points inside `skip` (closed) when given; returns how many (fewer
   // than k only when there are fewer such points). A k-d tree whose nodes keep the tight box of
@@ -69,24 +64,55 @@ class PointBuckets {
   template <class F>
   void for_each_in(const Box3& b, F&& f) const;
 
+  // A branch-and-bound search of the same k-d tree, for queries whose value is not a distance
+  // (the point a hull facet's global neighbour would be). A node is entered when
+  // bound(its tight box) is finite or −∞ and at most limit(), the child of smaller bound first;
+  // visit(id, point) is called for the points of entered leaves outside `skip`, and returning true
+  // ends the search. bound must not exceed the value of any point in the box that may count, and
+  // +∞ leaves the box out. While limit() is +∞ nothing but such boxes is left out.
+  struct Search {
+    virtual double bound(const Box3& box) const = 0;
+    virtual double limit() const = 0;
+    virtual bool visit(VertexId id, const Point3& p) = 0;
+
+   protected:
+    ~Search() = default;
+  };
+  void search(Search& s, const Box3* skip = nullptr) const;
+  template <class Bound, class Limit, class Visit>
+  void search(Bound&& bound, Limit&& limit, Visit&& visit, const Box3* skip = nullptr) const {
+    struct Of final : Search {
+      Bound& b;
+      Limit& l;
+      Visit& v;
+      Of(Bound& b, Limit& l, Visit& v) : b(b), l(l), v(v) {}
+      double bound(const Box3& box) const override { return b(box); }
+      double limit() const override { return l(); }
+      bool visit(VertexId id, const Point3& p) override { return v(id, p); }
+    } s(bound, limit, visit);
+    search(s, skip);
+  }
+
+  // Squared distance from c to the box (0 inside), and the largest and smallest n·(x − a) over it.
+  static double box_distance2(const Box3& b, const std::array<double, 3>& c);
+  static double max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
+  static double min_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
+
  private:
   template <class F>
   static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
   bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f,
                        const Box3* skip) const;
-  static double box_distance2(const Box3& b, const std::array<double, 3>& c);
-  static double max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n);
   std::array<int, 3> cell_of(const std::array<double, 3>& p) const;
   std::size_t bucket_index(int i, int j, int k) const { return (std::size_t(i) * dims_[1] + j) * dims_[2] + k; }
 
   std::span<const Point3> points_;
   Box3 box_;
-  std::array<int, 3> dims_{1, 1, 1}, block_dims_{1, 1, 1};
+  std::array<int, 3> dims_{1, 1, 1};
   std::array<double, 3> step_{};
   std::vector<std::uint32_t> begin_;  // CSR over buckets
   std::vector<VertexId> ids_;
   std::vector<Box3> tight_;            // per bucket (empty buckets: lo > hi)
-  std::vector<Box3> block_tight_;      // per block of 4x4x4 buckets
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
@@ -136,35 +162,6 @@ void PointBuckets::for_each_near(const std::array<double, 3>& c, double radius, 
             }
           }
         }
-      }
-}
-
-template <class F>
-void PointBuckets::for_each_beyond(const std::array<double, 3>& a, const std::array<double, 3>& n, double margin,
-                                   F&& f, const Box3* skip) const {
-  for (int bi = 0; bi < block_dims_[0]; ++bi)
-    for (int bj = 0; bj < block_dims_[1]; ++bj)
-      for (int bk = 0; bk < block_dims_[2]; ++bk) {
-        const Box3& blk = block_tight_[(std::size_t(bi) * block_dims_[1] + bj) * block_dims_[2] + bk];
-        if (blk.lo[0] > blk.hi[0] || max_plane_value(blk, a, n) < -margin || (skip && skip->contains(blk))) continue;
-        for (int i = bi * 4; i < std::min(dims_[0], bi * 4 + 4); ++i)
-          for (int j = bj * 4; j < std::min(dims_[1], bj * 4 + 4); ++j)
-            for (int k = bk * 4; k < std::min(dims_[2], bk * 4 + 4); ++k) {
-              const std::size_t q = bucket_index(i, j, k);
-              if (begin_[q] == begin_[q + 1] || max_plane_value(tight_[q], a, n) < -margin ||
-                  (skip && skip->contains(tight_[q])))
-                continue;
-              for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
-                const Point3& p = points_[ids_[s]];
-                if (n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]) >= -margin) {
-                  if constexpr (std::is_same_v<decltype(f(ids_[s])), bool>) {
-                    if (f(ids_[s])) return;
-                  } else {
-                    f(ids_[s]);
-                  }
-                }
-              }
-            }
       }
 }
 
