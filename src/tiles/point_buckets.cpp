@@ -38,23 +38,6 @@ struct SubsetCloud {  // nanoflann's dataset interface over a list of point ids
   template <class B>
   bool kdtree_get_bbox(B&) const { return false; }
 };
-// nanoflann's result-set interface for "is there a point in this ball that the caller accepts?":
-// a fixed radius, and the search stops at the first accepted point.
-struct FirstAccepted {
-  double r2;
-  bool (*accept)(void*, VertexId);
-  void* f;
-  const std::vector<VertexId>* ids;  // tree index -> point id
-  bool found = false;
-  std::size_t size() const { return found; }
-  bool full() const { return found; }
-  double worstDist() const { return r2; }
-  bool addPoint(double, VertexId i) {
-    found = accept(f, (*ids)[i]);
-    return !found;
-  }
-};
-
 using SubsetKdTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SubsetCloud>, SubsetCloud, 3, VertexId>;
 }  // namespace
@@ -118,18 +101,6 @@ struct PointBuckets::Tree {
     return dx * dx + dy * dy + dz * dz;
   }
 
-  bool any_within(std::uint32_t at, const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
-                  void* f, const Box3* skip) const {
-    const Node& node = nodes[at];
-    if (box_distance2(node.box, c) >= r2 || (skip && skip->contains(node.box))) return false;
-    if (node.right == 0) {
-      for (std::uint32_t i = node.begin; i < node.end; ++i)
-        if (distance2(xyz[i], c) < r2 && !(skip && skip->contains(xyz[i])) && accept(f, ids[i])) return true;
-      return false;
-    }
-    return any_within(at + 1, c, r2, accept, f, skip) || any_within(node.right, c, r2, accept, f, skip);
-  }
-
   // The k best so far, sorted by (squared distance, id).
   struct Best {
     std::size_t k, size = 0;
@@ -160,6 +131,27 @@ struct PointBuckets::Tree {
     const double d_first = std::min(da, db), d_second = std::max(da, db);
     if (d_first <= best.worst()) nearest(first, c, best, skip);
     if (d_second <= best.worst()) nearest(second, c, best, skip);
+  }
+
+  // As nearest, among the points within r2 that accept takes (asked only of points that could
+  // still enter the k best).
+  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double r2, Best& best,
+                        bool (*accept)(void*, VertexId), void* f, const Box3* skip) const {
+    const Node& node = nodes[at];
+    if (skip && skip->contains(node.box)) return;
+    if (node.right == 0) {
+      for (std::uint32_t i = node.begin; i < node.end; ++i) {
+        const double d = distance2(xyz[i], c);
+        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(xyz[i])) && accept(f, ids[i])) best.offer(d, ids[i]);
+      }
+      return;
+    }
+    const std::uint32_t a = at + 1, b = node.right;
+    const double da = box_distance2(nodes[a].box, c), db = box_distance2(nodes[b].box, c);
+    const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
+    const double d_first = std::min(da, db), d_second = std::max(da, db);
+    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, r2, best, accept, f, skip);
+    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, r2, best, accept, f, skip);
   }
 
   // Whether a node with this bound is entered now.
@@ -196,14 +188,6 @@ PointSubsetTree::PointSubsetTree(std::span<const Point3> points, std::vector<Ver
     : tree_(ids.empty() ? nullptr : std::make_unique<Tree>(points, std::move(ids))) {}
 PointSubsetTree::~PointSubsetTree() = default;
 
-bool PointSubsetTree::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
-                                      void* f) const {
-  if (!tree_) return false;
-  FirstAccepted result{r2, accept, f, &tree_->cloud.ids};
-  tree_->index.findNeighbors(result, c.data(), nanoflann::SearchParams());
-  return result.found;
-}
-
 std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2) const {
   if (!tree_) return 0;
   const std::size_t found = tree_->index.knnSearch(c.data(), k, ids, d2);
@@ -211,9 +195,13 @@ std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t
   return found;
 }
 
-bool PointBuckets::any_within_impl(const std::array<double, 3>& c, double r2, bool (*accept)(void*, VertexId),
-                                   void* f, const Box3* skip) const {
-  return !tree_->nodes.empty() && tree_->any_within(0, c, r2, accept, f, skip);
+std::size_t PointBuckets::nearest_accepted_impl(const std::array<double, 3>& c, double r2, std::size_t k, VertexId* ids,
+                                                double* d2, bool (*accept)(void*, VertexId), void* f,
+                                                const Box3* skip) const {
+  if (k == 0 || tree_->nodes.empty()) return 0;
+  Tree::Best best{k, 0, ids, d2};
+  if (box_distance2(tree_->nodes[0].box, c) <= r2) tree_->nearest_accepted(0, c, r2, best, accept, f, skip);
+  return best.size;
 }
 
 void PointBuckets::search(Search& s, const Box3* skip) const {

@@ -121,7 +121,6 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // kImpatientRounds the halo box also doubles each round.
   constexpr int kPatientRounds = 16, kImpatientRounds = 48;
   std::size_t per_cell = 1;
-  constexpr double kShellWidth = 8;  // in halo widths
   // Per global id. A pending point was fetched this round and is inserted at the next: a cell
   // whose sphere holds one is not final, but needs no other point, since that insertion
   // destroys it (or, for a point on the sphere, it is tested again).
@@ -138,50 +137,19 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v);
     });
   };
-  // The points a tile may still fetch lie outside the halo box; those in a shell around it are
-  // searched in their own k-d tree, so the nearest candidates are not the held points.
-  Box3 shell_box;
-  std::unique_ptr<PointSubsetTree> shell;
   auto widen_halo = [&](double width) {
     h = width;
     halo = tile.grown(h);
     add_halo_box();
-    shell_box = halo.grown(kShellWidth * h);
-    std::vector<VertexId> ids;
-    buckets.for_each_in(shell_box, [&](VertexId v) {
-      if (mark[v] == kNotHeld) ids.push_back(v);
-    });
-    shell = std::make_unique<PointSubsetTree>(points, std::move(ids));
   };
   widen_halo(h);
   GrowingDt3 dt;
   dt.insert(points, owned, /*needed=*/true);
   std::size_t inserted = owned.size();
 
-  // Calls take(q) on the points nearest `center` within squared distance r2, nearest first,
-  // until it returns true, widening the k-d tree search (16, 64, 256 points). True when that
-  // settled it: take accepted a point, or every point within r2 was offered.
   std::vector<VertexId> near_ids;
   std::vector<double> near_d2;
   std::vector<std::pair<double, VertexId>> on_plane;  // a hull facet's candidates on its plane
-  auto nearest_first = [&](const auto& index, const Vec& center, double r2, auto&& take, std::size_t widest = 256) {
-    for (std::size_t k = 16; k <= widest; k *= 4) {  // each widening offers all again (ties may reorder)
-      near_ids.resize(k), near_d2.resize(k);
-      const std::size_t found = index.nearest(center, k, near_ids.data(), near_d2.data());
-      for (std::size_t i = 0; i < found && near_d2[i] <= r2; ++i)
-        if (take(near_ids[i])) return true;
-      if (found < k || near_d2[found - 1] > r2) return true;
-    }
-    return false;
-  };
-  // All points, less those in the halo box (all held): a large ball's search skips that part.
-  struct BeyondHalo {
-    const PointBuckets& buckets;
-    const Box3& halo;
-    std::size_t nearest(const Vec& c, std::size_t k, VertexId* ids, double* d2) const {
-      return buckets.nearest(c, k, ids, d2, &halo);
-    }
-  } beyond_halo{buckets, halo};
   auto note_missing = [&](VertexId v) {
     if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v);
   };
@@ -199,75 +167,58 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         if (inside_halo(b, global, halo)) return true;
       }
       auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
-      bool settled = false;
       // Violators nearest first: one is fetched (per_cell after the patient rounds), none when
       // a pending one comes first.
       bool violated = false;
       std::size_t fetched = 0;
-      auto take = [&](VertexId q) {
-        if (held(q) || !violates(q)) return false;
+      auto take = [&](VertexId q) {  // q is not held and violates; true: enough
         violated = true;
         if (mark[q] == kPending) return true;
         note_missing(q);
         return ++fetched >= per_cell;
       };
       if (b.radius <= scale) {
-        // A range query first: most of these balls hold no point not held, and proving that
-        // visits only the part of the k-d tree the ball meets (a nearest-point query must look
-        // beyond the sphere). Otherwise the point nearest the centre that is not held and lies
-        // in or on the sphere (CGAL's exact test) is fetched: the deepest violator, the likeliest
-        // global neighbour; the search widens while the nearest points are held or outside yet
-        // within the conservative radius. Both among the shell's points when the ball lies in
-        // the shell box.
-        const double r2 = b.radius * b.radius;
-        auto open_candidate = [&](VertexId q) { return !held(q); };
-        if (inside_halo(b, global, shell_box)) {
-          settled = !shell->any_within(b.center, r2, open_candidate) || nearest_first(*shell, b.center, r2, take);
-        } else {
-          settled = !buckets.any_within(b.center, r2, open_candidate, &halo) ||
-                    nearest_first(beyond_halo, b.center, r2, take);
+        // The points not held that lie in or on the sphere (CGAL's exact test) nearest its
+        // centre: the deepest violators, the likeliest global neighbours. Most of these balls
+        // hold none, and proving that visits only the part of the k-d tree the ball meets
+        // outside the halo box.
+        near_ids.resize(per_cell), near_d2.resize(per_cell);
+        const std::size_t found = buckets.nearest_accepted(
+            b.center, b.radius * b.radius, per_cell, near_ids.data(), near_d2.data(),
+            [&](VertexId q) { return !held(q) && violates(q); }, &halo);
+        for (std::size_t i = 0; i < found && !take(near_ids[i]); ++i) {
         }
+        return !violated;
       }
-      if (!settled) {
-        // Still open: scan for one point not held in or on the sphere. For a sphere larger than
-        // the model (a nearly flat cell on a planar part, whose far centre makes distances
-        // round away), first the points nearest the cell (its neighbours across the plane),
-        // then the half-space beyond the tangent plane at a vertex, which contains the ball
-        // (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0); its direction comes from
-        // the exact centre.
-        if (b.radius <= scale) {
-          buckets.for_each_near(b.center, b.radius, take);
-        } else {
-          const Point3& a = p[0];
-          const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
-          Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
-          const double len = norm(u);
-          for (double& x : u) x /= len;
-          const double margin = 1e-9 * scale;
-          // The exact test is slow on such spheres: only for points beyond the plane and in
-          // the exact ball (with a slack far above the rounding of these distances).
-          const double r2_sure = sure.radius * sure.radius * (1 + 1e-12);
-          auto take_near = [&](VertexId q) {
-            const Point3& x = points[q];
+      // A sphere larger than the model (a nearly flat cell on a planar part, whose far centre
+      // makes distances round away): the half-space beyond the tangent plane at a vertex a,
+      // which contains the ball (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0), its
+      // direction from the exact centre, searched nearest to a first (the cell's neighbours
+      // across the plane). The exact test is slow on such spheres: only for points beyond the
+      // plane and in the exact ball (with a slack far above the rounding of these distances).
+      const Point3& a = p[0];
+      const Vec av{a.x, a.y, a.z};
+      const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+      Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
+      const double len = norm(u);
+      for (double& x : u) x /= len;
+      const double margin = 1e-9 * scale;
+      const double r2_sure = sure.radius * sure.radius * (1 + 1e-12);
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      buckets.search(
+          [&](const Box3& box) {
+            return PointBuckets::max_plane_value(box, av, u) < -margin ||
+                           PointBuckets::box_distance2(box, sure.center) > r2_sure
+                       ? inf
+                       : PointBuckets::box_distance2(box, av);
+          },
+          [&] { return inf; },
+          [&](VertexId q, const Point3& x) {
             const Vec d{x.x - sure.center[0], x.y - sure.center[1], x.z - sure.center[2]};
             return u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
-                   d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && take(q);
-          };
-          nearest_first(*shell, {a.x, a.y, a.z}, std::numeric_limits<double>::infinity(), take_near, 16);
-          // The halo box holds only held points.
-          const Vec av{a.x, a.y, a.z};
-          const double inf = std::numeric_limits<double>::infinity();
-          if (!violated)
-            buckets.search(
-                [&](const Box3& box) {
-                  return PointBuckets::max_plane_value(box, av, u) < -margin ||
-                                 PointBuckets::box_distance2(box, sure.center) > r2_sure
-                             ? inf
-                             : -inf;
-                },
-                [&] { return inf; }, [&](VertexId q, const Point3&) { return take_near(q); }, &halo);
-        }
-      }
+                   d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && !held(q) && violates(q) && take(q);
+          },
+          &halo);
       return !violated;
     }
     // A hull facet, its normal pointing out of the hull.
@@ -288,63 +239,47 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     VertexId best = kNone;
     double best_value = std::numeric_limits<double>::infinity();
     on_plane.clear();
-    // Offers q as the facet's neighbour; returns |q − centre|². A point within the rounding band
-    // of the plane is placed by exact predicates: beyond it, or in it inside or on the facet's
-    // circle (these come first), or not a violator.
-    auto consider = [&](VertexId q) {
-      const Vec d{points[q].x - a.x - o[0], points[q].y - a.y - o[1], points[q].z - a.z - o[2]};
-      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      const double height = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-      if (held(q) || height < -margin) return d2;
-      double value = (d2 - r2) / std::max(height, std::numeric_limits<double>::min());
-      if (height <= margin) {
-        const int side = detail::hull_facet_side(p[0], p[1], p[2], points[q]);
-        if (side < 0) return d2;
-        if (side == 0) value = -std::numeric_limits<double>::infinity(), on_plane.push_back({d2, q});
-      }
-      if (best == kNone || value < best_value || (value == best_value && q < best)) best = q, best_value = value;
-      return d2;
-    };
-    // The shell's points nearest the facet's circumcentre, until no farther one can win: a
-    // point at distance ρ > r from it has value ≥ (ρ² − r²)/(|n|ρ), which exceeds the best
-    // value once ρ passes the root of ρ² − value·|n|·ρ − r² = 0 (the best of the shell's 64
-    // nearest otherwise: a sure violator, if not the deepest). Only when none lies beyond the
-    // plane, the best of all points (which certifies the facet when there is none).
-    const Vec centre{a.x + o[0], a.y + o[1], a.z + o[2]};
-    const double nn = std::sqrt(n2);
-    nearest_first(*shell, centre, std::numeric_limits<double>::infinity(), [&](VertexId q) {
-      const double rho = std::sqrt(consider(q));
-      if (best == kNone || rho <= std::sqrt(r2)) return false;
-      const double v = best_value * nn;
-      return v == -std::numeric_limits<double>::infinity() || rho > 0.5 * (v + std::sqrt(v * v + 4 * r2));
-    }, 64);
-    if (best == kNone) {
-      // Branch and bound over the k-d tree, outside the halo box (all held). Over a box, the
-      // value (|q − centre|² − r²)/height is at least its smallest numerator over its largest
-      // height when that numerator is positive (no point of the box lies in the facet's
-      // circumball), at least its numerator over its smallest height when the box lies beyond
-      // the plane, and −∞ may occur otherwise; a box behind the plane holds no violator.
-      const Vec av{a.x, a.y, a.z};
-      buckets.search(
-          [&](const Box3& box) {
-            const double hi = PointBuckets::max_plane_value(box, av, n);
-            if (hi < -margin) return std::numeric_limits<double>::infinity();
-            const double numerator = PointBuckets::box_distance2(box, centre) - r2;
-            if (numerator > 0)
-              return std::min(numerator / std::max(hi, std::numeric_limits<double>::min()),
-                              std::numeric_limits<double>::max());
-            const double lo = PointBuckets::min_plane_value(box, av, n);
-            return lo > margin ? numerator / lo : -std::numeric_limits<double>::infinity();
-          },
-          [&] { return best == kNone ? std::numeric_limits<double>::infinity() : best_value; },
-          [&](VertexId q, const Point3&) { return consider(q), false; }, &halo);
-    }
+    // The best of all points not held, by branch and bound over the k-d tree outside the halo
+    // box (all held): over a box, the value (|q − centre|² − r²)/height is at least its least
+    // numerator over its largest height when that numerator is positive (no point of the box in
+    // the facet's circumball), at least its numerator over its least height when the box lies
+    // beyond the plane, and may be −∞ otherwise; a box behind the plane holds no violator. A
+    // point within the rounding band of the plane is placed by exact predicates: beyond it, in
+    // it inside or on the facet's circle (value −∞), or no violator. None: the facet is final.
+    const Vec av{a.x, a.y, a.z}, centre{a.x + o[0], a.y + o[1], a.z + o[2]};
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    buckets.search(
+        [&](const Box3& box) {
+          const double hi = PointBuckets::max_plane_value(box, av, n);
+          if (hi < -margin) return inf;
+          const double numerator = PointBuckets::box_distance2(box, centre) - r2;
+          if (numerator > 0)
+            return std::min(numerator / std::max(hi, std::numeric_limits<double>::min()),
+                            std::numeric_limits<double>::max());
+          const double lo = PointBuckets::min_plane_value(box, av, n);
+          return lo > margin ? numerator / lo : -inf;
+        },
+        [&] { return best == kNone ? inf : best_value; },
+        [&](VertexId q, const Point3& x) {
+          const double height = n[0] * (x.x - a.x) + n[1] * (x.y - a.y) + n[2] * (x.z - a.z);
+          if (held(q) || height < -margin) return false;
+          const Vec d{x.x - centre[0], x.y - centre[1], x.z - centre[2]};
+          const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          double value = (d2 - r2) / std::max(height, std::numeric_limits<double>::min());
+          if (height <= margin) {
+            const int side = detail::hull_facet_side(p[0], p[1], p[2], x);
+            if (side < 0) return false;
+            if (side == 0) value = -inf, on_plane.push_back({d2, q});
+          }
+          if (best == kNone || value < best_value || (value == best_value && q < best)) best = q, best_value = value;
+          return false;
+        },
+        &halo);
     if (best == kNone) return true;
     if (best_value == -std::numeric_limits<double>::infinity()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's
       // feet): the 16 nearest the centre at once, or the face is walked a point per round.
       std::sort(on_plane.begin(), on_plane.end());  // by distance, then id
-      on_plane.erase(std::unique(on_plane.begin(), on_plane.end()), on_plane.end());
       for (std::size_t i = 0; i < std::min<std::size_t>(on_plane.size(), 16); ++i) note_missing(on_plane[i].second);
       return false;
     }

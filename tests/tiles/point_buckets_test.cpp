@@ -1,5 +1,5 @@
 // The point index the tiles fetch from, against brute force: nearest points with and without a
-// skipped box, "any point in this ball", and the branch-and-bound search (a hull facet's best
+// skipped box, the nearest points a filter accepts within a radius, and the branch-and-bound search (a hull facet's best
 // neighbour beyond its plane; every point beyond a plane; stopping early).
 #include <gtest/gtest.h>
 
@@ -71,7 +71,7 @@ TEST(PointBuckets, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
   }
 }
 
-TEST(PointBuckets, AnyWithinSeesEveryAcceptedPointOutsideTheSkippedBox) {
+TEST(PointBuckets, NearestAcceptedMatchesBruteForceWithinTheRadius) {
   const std::vector<Point3> p = cloud(3000, 3);
   const PointBuckets index(p);
   const Box3 skip{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
@@ -80,21 +80,24 @@ TEST(PointBuckets, AnyWithinSeesEveryAcceptedPointOutsideTheSkippedBox) {
   for (int q = 0; q < 300; ++q) {
     const Vec c{u(rng), u(rng), u(rng)};
     const double r2 = std::pow(std::abs(u(rng)) / 2, 2);
-    for (bool skipping : {false, true}) {
-      std::vector<VertexId> seen;
-      index.any_within(c, r2, [&](VertexId v) {
-        seen.push_back(v);
-        return false;
-      }, skipping ? &skip : nullptr);
-      std::sort(seen.begin(), seen.end());
-      std::vector<VertexId> expected;
-      for (VertexId v = 0; v < p.size(); ++v)
-        if (d2(p[v], c) < r2 && !(skipping && skip.contains(p[v]))) expected.push_back(v);
-      EXPECT_EQ(seen, expected);
-      // Stops at the first accepted point: true exactly when one exists.
-      const bool odd = index.any_within(c, r2, [](VertexId v) { return v % 2 == 1; }, skipping ? &skip : nullptr);
-      EXPECT_EQ(odd, std::any_of(expected.begin(), expected.end(), [](VertexId v) { return v % 2 == 1; }));
-    }
+    for (bool skipping : {false, true})
+      for (std::size_t k : {1, 3, 16}) {
+        const Box3* s = skipping ? &skip : nullptr;
+        std::size_t asked = 0;
+        auto odd = [&](VertexId v) { return ++asked, v % 2 == 1; };
+        std::vector<VertexId> ids(k);
+        std::vector<double> dist(k);
+        ids.resize(index.nearest_accepted(c, r2, k, ids.data(), dist.data(), odd, s));
+        const std::vector<VertexId> expected = brute_nearest(p, c, k, [&](const Point3& x) {
+          const VertexId v = VertexId(&x - p.data());
+          return v % 2 == 1 && d2(x, c) <= r2 && !(s && s->contains(x));
+        });
+        EXPECT_EQ(ids, expected) << "query " << q;
+        for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(dist[i], d2(p[ids[i]], c));
+        std::size_t within = 0;
+        for (const Point3& x : p) within += d2(x, c) <= r2 && !(s && s->contains(x));
+        EXPECT_LE(asked, within);  // asked only of points within the radius
+      }
   }
 }
 

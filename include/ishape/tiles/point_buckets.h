@@ -42,10 +42,6 @@ class PointBuckets {
   PointBuckets& operator=(const PointBuckets&) = delete;
 
   const Box3& box() const { return box_; }
-  // Calls f(id) for every point whose distance to `center` may be at most `radius`; stops when
-  // f returns true (if it returns bool).
-  template <class F>
-  void for_each_near(const std::array<double, 3>& center, double radius, F&& f) const;
   // The k points nearest to `center`, nearest first (ties by id), into ids and squared
   // distances, leaving out the points inside `skip` (closed) when given; returns how many (fewer
   // than k only when there are fewer such points). A k-d tree whose nodes keep the tight box of
@@ -53,12 +49,14 @@ class PointBuckets {
   // holds) instead of visiting them one by one. Thread-safe: tiles ask it concurrently.
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2,
                       const Box3* skip = nullptr) const;
-  // Whether accept(id) holds for some point outside `skip` at squared distance below r2 from
-  // `center` (the same k-d tree, visiting only the part of it the ball meets outside `skip`;
-  // stops at the first such point).
+  // The k points nearest to `center` at squared distance at most r2 that accept(id) takes,
+  // outside `skip` (closed) when given, nearest first (ties by id); returns how many. accept is
+  // asked only of points that may still be among them, nearest first as far as the k-d tree's
+  // order allows: one search where a growing k-nearest query would start again.
   template <class F>
-  bool any_within(const std::array<double, 3>& center, double r2, F&& accept, const Box3* skip = nullptr) const {
-    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept, skip);
+  std::size_t nearest_accepted(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids, double* d2,
+                               F&& accept, const Box3* skip = nullptr) const {
+    return nearest_accepted_impl(center, r2, k, ids, d2, &call<std::remove_reference_t<F>>, &accept, skip);
   }
   // Calls f(id) for every point inside `b` (closed).
   template <class F>
@@ -101,8 +99,8 @@ class PointBuckets {
  private:
   template <class F>
   static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
-  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f,
-                       const Box3* skip) const;
+  std::size_t nearest_accepted_impl(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids,
+                                    double* d2, bool (*accept)(void*, VertexId), void* f, const Box3* skip) const;
   std::array<int, 3> cell_of(const std::array<double, 3>& p) const;
   std::size_t bucket_index(int i, int j, int k) const { return (std::size_t(i) * dims_[1] + j) * dims_[2] + k; }
 
@@ -117,8 +115,8 @@ class PointBuckets {
   std::unique_ptr<Tree> tree_;
 };
 
-// A k-d tree (nanoflann) over some of the points, for nearest-point queries among them alone:
-// a tile asks it for the points it does not hold yet.
+// A k-d tree (nanoflann) over some of the points, for nearest-point queries among them alone
+// (a tile's point spacing, for its first halo).
 class PointSubsetTree {
  public:
   PointSubsetTree(std::span<const Point3> points, std::vector<VertexId> ids);
@@ -127,43 +125,11 @@ class PointSubsetTree {
   PointSubsetTree& operator=(const PointSubsetTree&) = delete;
   // As PointBuckets::nearest, among the subset (ids are the points' own ids).
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
-  template <class F>
-  bool any_within(const std::array<double, 3>& center, double r2, F&& accept) const {
-    return any_within_impl(center, r2, &call<std::remove_reference_t<F>>, &accept);
-  }
 
  private:
-  template <class F>
-  static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
-  bool any_within_impl(const std::array<double, 3>& center, double r2, bool (*accept)(void*, VertexId), void* f) const;
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
-
-template <class F>
-void PointBuckets::for_each_near(const std::array<double, 3>& c, double radius, F&& f) const {
-  const std::array<double, 3> lo{c[0] - radius, c[1] - radius, c[2] - radius};
-  const std::array<double, 3> hi{c[0] + radius, c[1] + radius, c[2] + radius};
-  const auto a = cell_of(lo), b = cell_of(hi);
-  const double r2 = radius * radius;
-  for (int i = a[0]; i <= b[0]; ++i)
-    for (int j = a[1]; j <= b[1]; ++j)
-      for (int k = a[2]; k <= b[2]; ++k) {
-        const std::size_t q = bucket_index(i, j, k);
-        if (begin_[q] == begin_[q + 1] || box_distance2(tight_[q], c) > r2) continue;
-        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
-          const Point3& p = points_[ids_[s]];
-          const double dx = p.x - c[0], dy = p.y - c[1], dz = p.z - c[2];
-          if (dx * dx + dy * dy + dz * dz <= r2) {
-            if constexpr (std::is_same_v<decltype(f(ids_[s])), bool>) {
-              if (f(ids_[s])) return;
-            } else {
-              f(ids_[s]);
-            }
-          }
-        }
-      }
-}
 
 template <class F>
 void PointBuckets::for_each_in(const Box3& b, F&& f) const {
