@@ -18,6 +18,7 @@ add_executable(ishape_tests
   core/max_flow_test.cpp
   io/read_points_test.cpp
   delaunay/flat_dt2_test.cpp
+  delaunay/growing_dt3_test.cpp
   recon2d/bc0_2d_test.cpp
   recon2d/pipeline_2d_test.cpp
   bc/bc0_3d_test.cpp

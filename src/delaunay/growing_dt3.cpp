@@ -18,9 +18,11 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct VertexInfo {
   VertexId id = kNone;
   bool needed = false;
+  bool fresh = false;  // inserted since the last open_cells()
 };
 struct CellInfo {
-  std::uint32_t stamp = 0;  // the last open_cells() pass that visited the cell
+  std::uint32_t stamp = 0;      // the last open_cells() pass that listed the cell (or looked at it)
+  std::uint32_t examined = 0;   // the last incremental pass that examined it
   bool final = false;
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, Kernel>;
@@ -38,7 +40,34 @@ struct GrowingDt3::Impl {
   Dt dt;
   std::vector<std::pair<Dt::Vertex_handle, bool>> needed;  // (vertex, settled: all its needed cells final)
   std::uint32_t pass = 0;
+  bool walked = false;                   // open_cells() has walked every needed star once
+  std::vector<Dt::Vertex_handle> fresh;  // inserted since
+  std::vector<Dt::Cell_handle> open;     // what the last open_cells() listed
+  void list(Dt::Cell_handle c, std::vector<OpenCell>& open);
+  std::vector<OpenCell> walk_all();
+  std::vector<OpenCell> since_last();
 };
+
+// Lists c unless it is final or listed in this pass already.
+void GrowingDt3::Impl::list(Dt::Cell_handle c, std::vector<OpenCell>& open) {
+  if (c->info().final || c->info().stamp == pass) return;
+  c->info().stamp = pass;
+  const Dt::Vertex_handle inf = dt.infinite_vertex();
+  OpenCell cell;
+  cell.handle = &*c;
+  cell.infinite = dt.is_infinite(c);
+  for (int k = 0; k < 4; ++k) cell.key[k] = c->vertex(k) == inf ? kNone : c->vertex(k)->info().id;
+  std::sort(cell.key.begin(), cell.key.end());
+  if (!cell.infinite) {
+    for (int k = 0; k < 4; ++k) cell.p[k] = to_point(c->vertex(k)->point());
+  } else {
+    const Dt::Cell_handle f = c->neighbor(c->index(inf));
+    const int j = f->index(c);
+    for (int k = 0; k < 3; ++k) cell.p[k] = to_point(f->vertex(kOutward[j][k])->point());
+    cell.p[3] = cell.p[0];
+  }
+  open.push_back(cell);
+}
 
 GrowingDt3::GrowingDt3() : impl_(std::make_unique<Impl>()) {}
 GrowingDt3::~GrowingDt3() = default;
@@ -47,8 +76,13 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
   std::vector<std::pair<Kernel::Point_3, VertexInfo>> batch;
   batch.reserve(ids.size());
   for (VertexId v : ids) batch.emplace_back(Kernel::Point_3(points[v].x, points[v].y, points[v].z), VertexInfo{v, needed});
+  for (auto& b : batch) b.second.fresh = impl_->walked;
   impl_->dt.insert(batch.begin(), batch.end());  // spatially sorted by CGAL
+  if (impl_->walked)
+    for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
+      if (v->info().fresh) v->info().fresh = false, impl_->fresh.push_back(v);
   if (!needed) return;
+  if (impl_->walked) throw std::logic_error("GrowingDt3::insert: needed vertices after open_cells()");
   impl_->needed.clear();
   for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
     if (v->info().needed) impl_->needed.emplace_back(v, false);
@@ -57,9 +91,27 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
 int GrowingDt3::dimension() const { return impl_->dt.dimension(); }
 
 std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
-  Dt& dt = impl_->dt;
-  if (dt.dimension() != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
-  const std::uint32_t pass = ++impl_->pass;
+  if (impl_->dt.dimension() != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
+  std::vector<OpenCell> open = impl_->walked ? impl_->since_last() : impl_->walk_all();
+  impl_->walked = true;
+  impl_->fresh.clear();
+  std::sort(open.begin(), open.end(), [](const OpenCell& x, const OpenCell& y) { return x.key < y.key; });
+  impl_->open.clear();
+  for (const OpenCell& cell : open) impl_->open.push_back(impl_->dt.tds().cells().iterator_to(*static_cast<Dt::Cell*>(cell.handle)));
+  return open;
+}
+
+std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells_by_walking() {
+  if (impl_->dt.dimension() != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
+  for (auto& [a, settled] : impl_->needed) settled = false;
+  std::vector<OpenCell> open = impl_->walk_all();
+  std::sort(open.begin(), open.end(), [](const OpenCell& x, const OpenCell& y) { return x.key < y.key; });
+  return open;
+}
+
+// Every needed vertex's star and the rings of the far edges of the triangles it owns.
+std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::walk_all() {
+  ++pass;
   const Dt::Vertex_handle inf = dt.infinite_vertex();
   std::vector<OpenCell> open;
   std::vector<Dt::Cell_handle> star;
@@ -69,24 +121,9 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
   auto visit = [&](Dt::Cell_handle c, bool& all_final) {
     if (c->info().final) return;
     all_final = false;
-    if (c->info().stamp == pass) return;
-    c->info().stamp = pass;
-    OpenCell cell;
-    cell.handle = &*c;
-    cell.infinite = dt.is_infinite(c);
-    for (int k = 0; k < 4; ++k) cell.key[k] = c->vertex(k) == inf ? kNone : c->vertex(k)->info().id;
-    std::sort(cell.key.begin(), cell.key.end());
-    if (!cell.infinite) {
-      for (int k = 0; k < 4; ++k) cell.p[k] = to_point(c->vertex(k)->point());
-    } else {
-      const Dt::Cell_handle f = c->neighbor(c->index(inf));
-      const int j = f->index(c);
-      for (int k = 0; k < 3; ++k) cell.p[k] = to_point(f->vertex(kOutward[j][k])->point());
-      cell.p[3] = cell.p[0];
-    }
-    open.push_back(cell);
+    list(c, open);
   };
-  for (auto& [a, settled] : impl_->needed) {
+  for (auto& [a, settled] : needed) {
     if (settled) continue;
     bool all_final = true;
     star.clear();
@@ -120,8 +157,54 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
     }
     settled = all_final;
   }
-  std::sort(open.begin(), open.end(), [](const OpenCell& x, const OpenCell& y) { return x.key < y.key; });
   return open;
+}
+
+// After the first walk, the needed cells that are not final are those listed last time that are
+// still alive (insertion destroys cells, never changes one) and not final, and the needed ones
+// among the new cells, which are the stars of the vertices inserted since. A cell is needed when
+// it has a needed vertex or an edge bd with a triangle abd whose smallest vertex a is needed. An
+// old cell never becomes needed: an insertion around an old edge bd adds the new vertex (not
+// needed) to the apexes of its ring and keeps only old apexes (those at the ends of the part it
+// replaced). The listed cells are checked again, as a destroyed triangle may end their need.
+std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
+  const std::uint32_t examine = ++pass;
+  const Dt::Vertex_handle inf = dt.infinite_vertex();
+  std::vector<OpenCell> listed;
+  auto finite = [&](Dt::Vertex_handle v) { return v != inf; };
+  auto id = [&](Dt::Vertex_handle v) { return v->info().id; };
+  // Whether some cell around edge (j, k) of c has another vertex that is needed and smaller than both.
+  auto apex_needed = [&](Dt::Cell_handle c, int j, int k) {
+    const Dt::Vertex_handle b = c->vertex(j), d = c->vertex(k);
+    const VertexId lo = std::min(id(b), id(d));
+    auto ring = dt.incident_cells(c, j, k), done = ring;
+    do {
+      for (int m = 0; m < 4; ++m) {
+        const Dt::Vertex_handle w = ring->vertex(m);
+        if (w != b && w != d && finite(w) && w->info().needed && id(w) < lo) return true;
+      }
+    } while (++ring != done);
+    return false;
+  };
+  std::vector<Dt::Cell_handle> star;
+  auto examine_cell = [&](Dt::Cell_handle c) {
+    if (c->info().examined == examine) return;
+    c->info().examined = examine;
+    bool needed = false;
+    for (int m = 0; m < 4 && !needed; ++m) needed = finite(c->vertex(m)) && c->vertex(m)->info().needed;
+    for (int j = 0; j < 4 && !needed; ++j)
+      for (int k = j + 1; k < 4 && !needed; ++k)
+        if (finite(c->vertex(j)) && finite(c->vertex(k))) needed = apex_needed(c, j, k);
+    if (needed) list(c, listed);
+  };
+  for (Dt::Cell_handle c : open)
+    if (dt.tds().cells().is_used(c) && !c->info().final) examine_cell(c);
+  for (Dt::Vertex_handle v : fresh) {
+    star.clear();
+    dt.incident_cells(v, std::back_inserter(star));
+    for (Dt::Cell_handle c : star) examine_cell(c);
+  }
+  return listed;
 }
 
 void GrowingDt3::mark_final(const OpenCell& cell) { static_cast<Dt::Cell*>(cell.handle)->info().final = true; }

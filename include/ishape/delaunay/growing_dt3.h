@@ -38,9 +38,12 @@ class GrowingDt3 {
   void insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed);
   int dimension() const;  // -1 when empty, 3 once four points span space
 
-  // The open needed cells, each once, ordered by key. Requires dimension 3. A needed vertex
-  // whose needed cells are all final is not visited again (its star can no longer change).
+  // The open needed cells, each once, ordered by key. Requires dimension 3. The first call walks
+  // every needed star; later ones look only at what changed: the cells listed last time and the
+  // stars of the vertices inserted since (no needed vertex may be inserted after the first call).
   std::vector<OpenCell> open_cells();
+  // The same set by walking every needed star again: the reference open_cells() is tested against.
+  std::vector<OpenCell> open_cells_by_walking();
   void mark_final(const OpenCell& cell);
 
   // The triangulation as flat arrays: vertex i is the point of sorted_ids[i] (which holds exactly

@@ -1,0 +1,70 @@
+// GrowingDt3::open_cells() looks only at what changed since its last call; its answer must be
+// the full walk's (every needed star and far-edge ring, walked again) after every round, with
+// cells marked final in between as a tile's certification does.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "ishape/delaunay/growing_dt3.h"
+
+namespace ishape {
+namespace {
+
+std::vector<std::array<VertexId, 4>> keys(const std::vector<GrowingDt3::OpenCell>& cells) {
+  std::vector<std::array<VertexId, 4>> k;
+  for (const auto& c : cells) k.push_back(c.key);
+  return k;
+}
+
+void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t needed, std::size_t batch, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<VertexId> order(points.size());
+  for (VertexId i = 0; i < order.size(); ++i) order[i] = i;
+  // Needed points: those of one corner (as a tile's owned points); the rest arrive in batches.
+  std::sort(order.begin(), order.end(), [&](VertexId a, VertexId b) {
+    return points[a].x + points[a].y < points[b].x + points[b].y || (points[a].x + points[a].y == points[b].x + points[b].y && a < b);
+  });
+  GrowingDt3 dt;
+  dt.insert(points, std::span(order).first(needed), true);
+  std::size_t at = needed;
+  std::uniform_int_distribution<int> coin(0, 2);
+  int rounds = 0;
+  while (at < order.size()) {
+    const std::size_t n = std::min(batch, order.size() - at);
+    dt.insert(points, std::span(order).subspan(at, n), false);
+    at += n;
+    if (dt.dimension() < 3) continue;
+    const auto open = dt.open_cells();
+    ASSERT_EQ(keys(open), keys(dt.open_cells_by_walking())) << "round " << rounds;
+    for (const auto& c : open)
+      if (coin(rng) == 0) dt.mark_final(c);  // as certified cells are
+    ++rounds;
+  }
+  EXPECT_GT(rounds, 3);
+}
+
+TEST(GrowingDt3, OpenCellsSinceTheLastCallEqualTheFullWalk) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point3> cube, sphere;
+  for (int i = 0; i < 3000; ++i) cube.push_back({u(rng), u(rng), u(rng)});
+  for (int i = 0; i < 3000; ++i) {  // a surface sample: cells that span the solid
+    Point3 q{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+    const double r = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+    sphere.push_back({q.x / r, q.y / r, q.z / r});
+  }
+  expect_incremental_equals_walk(cube, 400, 150, 1);
+  expect_incremental_equals_walk(sphere, 400, 60, 2);
+  expect_incremental_equals_walk(sphere, 50, 500, 3);
+  // A grid: cospherical everywhere.
+  std::vector<Point3> grid;
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j)
+      for (int k = 0; k < 9; ++k) grid.push_back({double(i), double(j), double(k)});
+  expect_incremental_equals_walk(grid, 100, 40, 4);
+}
+
+}  // namespace
+}  // namespace ishape
