@@ -19,13 +19,14 @@ namespace ishape {
 // tests are conservative (margins cover the floating-point error of the circumcentre and the
 // plane), so a point on the sphere or the plane is fetched too, and CGAL's symbolic perturbation
 // then decides the same way as in the global triangulation. While a needed cell is not
-// certified, one violating point per such cell is fetched (the deepest one in its sphere, found
-// with CGAL's exact in-sphere test in a k-d tree over the not-held points of a shell around the
-// halo box, or over all points for larger spheres; for a hull facet, the point the global
-// triangulation joins to it), unless a point fetched this round already violates it, and the
-// fetched points are inserted into the tile's triangulation, which lives across the rounds
-// (GrowingDt3). A certified cell is final and is not tested again, nor is an owned point whose
-// needed cells are all final. The halo box stays as first estimated. See docs/tiles.md.
+// certified, one violating point per such cell is fetched (the deepest one in its sphere, by
+// CGAL's exact in-sphere test in a filtered nearest search of the k-d tree over all points, the
+// halo box left out; for a hull facet, the point the global triangulation joins to it, by branch
+// and bound), unless a point fetched this round already violates it, and the fetched points are
+// inserted into the tile's triangulation, which lives across the rounds (GrowingDt3). A
+// certified cell is final and is not tested again; after the first round only what changed is
+// looked at. Degenerate parts that give up a point a round get more points a cell after 16
+// rounds and a doubling halo box after 48. See docs/tiles.md.
 struct TileDelaunay {
   std::vector<VertexId> global;     // local vertex -> global id, ascending (so local order = global order)
   std::vector<std::uint8_t> owned;  // per local vertex
