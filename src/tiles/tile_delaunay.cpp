@@ -276,9 +276,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         },
         &halo);
     if (best == kNone) return true;
-    if (best_value == -std::numeric_limits<double>::infinity()) {
+    if (best_value == -std::numeric_limits<double>::infinity() && !on_plane.empty()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's
-      // feet): the 16 nearest the centre at once, or the face is walked a point per round.
+      // feet): the 16 nearest the centre at once, or the face is walked a point per round. (A
+      // value that overflowed to −∞ off the plane is fetched below: a violator is never dropped.)
       std::sort(on_plane.begin(), on_plane.end());  // by distance, then id
       for (std::size_t i = 0; i < std::min<std::size_t>(on_plane.size(), 16); ++i) note_missing(on_plane[i].second);
       return false;
