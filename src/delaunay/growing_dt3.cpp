@@ -75,8 +75,8 @@ GrowingDt3::~GrowingDt3() = default;
 void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed) {
   std::vector<std::pair<Kernel::Point_3, VertexInfo>> batch;
   batch.reserve(ids.size());
-  for (VertexId v : ids) batch.emplace_back(Kernel::Point_3(points[v].x, points[v].y, points[v].z), VertexInfo{v, needed});
-  for (auto& b : batch) b.second.fresh = impl_->walked;
+  for (VertexId v : ids)
+    batch.emplace_back(Kernel::Point_3(points[v].x, points[v].y, points[v].z), VertexInfo{v, needed, impl_->walked});
   impl_->dt.insert(batch.begin(), batch.end());  // spatially sorted by CGAL
   if (impl_->walked)
     for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
@@ -90,22 +90,31 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
 
 int GrowingDt3::dimension() const { return impl_->dt.dimension(); }
 
+namespace {
+void require_3d(int dimension) {
+  if (dimension != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
+}
+void sort_by_key(std::vector<GrowingDt3::OpenCell>& open) {
+  std::sort(open.begin(), open.end(), [](const auto& x, const auto& y) { return x.key < y.key; });
+}
+}  // namespace
+
 std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
-  if (impl_->dt.dimension() != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
+  require_3d(impl_->dt.dimension());
   std::vector<OpenCell> open = impl_->walked ? impl_->since_last() : impl_->walk_all();
   impl_->walked = true;
   impl_->fresh.clear();
-  std::sort(open.begin(), open.end(), [](const OpenCell& x, const OpenCell& y) { return x.key < y.key; });
+  sort_by_key(open);
   impl_->open.clear();
   for (const OpenCell& cell : open) impl_->open.push_back(impl_->dt.tds().cells().iterator_to(*static_cast<Dt::Cell*>(cell.handle)));
   return open;
 }
 
 std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells_by_walking() {
-  if (impl_->dt.dimension() != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
+  require_3d(impl_->dt.dimension());
   for (auto& [a, settled] : impl_->needed) settled = false;
   std::vector<OpenCell> open = impl_->walk_all();
-  std::sort(open.begin(), open.end(), [](const OpenCell& x, const OpenCell& y) { return x.key < y.key; });
+  sort_by_key(open);
   return open;
 }
 

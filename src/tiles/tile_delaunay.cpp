@@ -132,15 +132,12 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
   for (VertexId v : owned) mark[v] = kOwned;
   Box3 halo;
-  auto add_halo_box = [&] {
+  auto widen_halo = [&](double width) {  // every point in the halo box is held
+    h = width;
+    halo = tile.grown(h);
     buckets.for_each_in(halo, [&](VertexId v) {
       if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v);
     });
-  };
-  auto widen_halo = [&](double width) {
-    h = width;
-    halo = tile.grown(h);
-    add_halo_box();
   };
   widen_halo(h);
   GrowingDt3 dt;
@@ -156,6 +153,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // Whether a needed cell is final: no point not held may lie in or on its sphere (finite) or
   // beyond its plane (a hull facet). If one may, fetches such points (none when a pending one
   // violates it) and returns false.
+  constexpr double inf = std::numeric_limits<double>::infinity();
   auto certify = [&](const GrowingDt3::OpenCell& cell) {
     const auto& p = cell.p;
     if (!cell.infinite) {
@@ -204,7 +202,6 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       for (double& x : u) x /= len;
       const double margin = 1e-9 * scale;
       const double r2_sure = sure.radius * sure.radius * (1 + 1e-12);
-      constexpr double inf = std::numeric_limits<double>::infinity();
       buckets.search(
           [&](const Box3& box) {
             return PointBuckets::max_plane_value(box, av, u) < -margin ||
@@ -237,7 +234,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                 (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
     const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
     VertexId best = kNone;
-    double best_value = std::numeric_limits<double>::infinity();
+    double best_value = inf;
     on_plane.clear();
     // The best of all points not held, by branch and bound over the k-d tree outside the halo
     // box (all held): over a box, the value (|q − centre|² − r²)/height is at least its least
@@ -251,7 +248,6 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     // points by exact predicates instead, a point in the plane outside the facet's circle no
     // violator, as CGAL's test of an infinite cell says, broke a run: docs/tiles.md.)
     const Vec av{a.x, a.y, a.z}, centre{a.x + o[0], a.y + o[1], a.z + o[2]};
-    constexpr double inf = std::numeric_limits<double>::infinity();
     buckets.search(
         [&](const Box3& box) {
           const double hi = PointBuckets::max_plane_value(box, av, n);
@@ -276,7 +272,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         },
         &halo);
     if (best == kNone) return true;
-    if (best_value == -std::numeric_limits<double>::infinity() && !on_plane.empty()) {
+    if (best_value == -inf && !on_plane.empty()) {
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's
       // feet): the 16 nearest the centre at once, or the face is walked a point per round. (A
       // value that overflowed to −∞ off the plane is fetched below: a violator is never dropped.)
