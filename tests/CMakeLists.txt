@@ -30,11 +30,13 @@ add_executable(ishape_tests
   e2e/ground_truth_2d_test.cpp
   e2e/cli_errors_test.cpp
   e2e/surface_3d_quality_test.cpp
+  tiles/exact_sphere_test.cpp
   tiles/point_buckets_test.cpp
   tiles/tiled_bc0_test.cpp
   tiles/tile_store_test.cpp)
 target_link_libraries(ishape_tests PRIVATE
   ishape_recon2d ishape_recon3d ishape_tiles ishape_label ishape_mesh ishape_io ishape_synth ishape_tsp_baseline ishape_test_support
   GTest::gtest_main)
+target_include_directories(ishape_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # unit tests of internal headers
 add_dependencies(ishape_tests ishape)
 gtest_discover_tests(ishape_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

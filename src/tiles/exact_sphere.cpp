@@ -11,12 +11,16 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
   auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
   const K::Point_3 a = P(p0);
   const K::Point_3 c = CGAL::circumcenter(a, P(p1), P(p2), P(p3));
-  const auto r2 = CGAL::to_interval(CGAL::squared_distance(c, a)).second;
+  // The exact values, not the lazy kernel's first intervals: for a nearly flat cell those come
+  // from interval arithmetic whose determinant straddles zero, and are unbounded (their midpoint
+  // NaN), so the exact number is computed and rounded outward.
+  const auto& ce = CGAL::exact(c);
+  const auto r2 = CGAL::to_interval(CGAL::squared_distance(ce, CGAL::exact(a))).second;
   SureBall b;
   double slack = 0;
-  const std::pair<double, double> x[3] = {CGAL::to_interval(c.x()), CGAL::to_interval(c.y()), CGAL::to_interval(c.z())};
+  const std::pair<double, double> x[3] = {CGAL::to_interval(ce.x()), CGAL::to_interval(ce.y()), CGAL::to_interval(ce.z())};
   for (int k = 0; k < 3; ++k) {
-    b.center[k] = 0.5 * (x[k].first + x[k].second);
+    b.center[k] = 0.5 * x[k].first + 0.5 * x[k].second;
     slack = std::max(slack, x[k].second - x[k].first);
   }
   b.radius = (std::sqrt(r2) + 2 * slack) * (1 + 1e-12);

@@ -6,8 +6,9 @@
 #include "ishape/core/types.h"
 
 namespace ishape::detail {
-// A ball that surely contains the circumsphere of the tetrahedron p0..p3: the circumcentre and
-// squared radius computed exactly (CGAL's lazy exact kernel), rounded outward.
+// A ball that surely contains the circumsphere of the tetrahedron p0..p3 (not flat): the
+// circumcentre and squared radius computed exactly (CGAL's exact kernel), rounded outward. The
+// radius is +inf (and the centre may be) when the sphere is beyond the range of doubles.
 struct SureBall {
   std::array<double, 3> center;
   double radius;

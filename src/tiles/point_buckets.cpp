@@ -154,9 +154,10 @@ struct PointBuckets::Tree {
     if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, r2, best, accept, f, skip);
   }
 
-  // Whether a node with this bound is entered now.
+  // Whether a node with this bound is entered now: unless the bound leaves it out, so a NaN (a
+  // degenerate query's arithmetic) enters it.
   static bool enter(double bound, const Search& s) {
-    return bound != std::numeric_limits<double>::infinity() && bound <= s.limit();
+    return !(bound == std::numeric_limits<double>::infinity() || bound > s.limit());
   }
 
   bool search(std::uint32_t at, Search& s, const Box3* skip) const {  // true: ended

@@ -46,12 +46,13 @@ Ball circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Poin
   return {{double(p0.x + ox), double(p0.y + oy), double(p0.z + oz)}, r + 2 * margin};
 }
 
-// The part of a ball inside the global box lies in the halo box.
+// The part of a ball inside the global box lies in the halo box (never for a ball that is not
+// finite: every comparison with NaN fails).
 bool inside_halo(const Ball& b, const Box3& global, const Box3& halo) {
   for (int k = 0; k < 3; ++k) {
-    const double lo = std::max(b.center[k] - b.radius, global.lo[k]);
-    const double hi = std::min(b.center[k] + b.radius, global.hi[k]);
-    if (lo < halo.lo[k] || hi > halo.hi[k]) return false;
+    const double lo = b.center[k] - b.radius, hi = b.center[k] + b.radius;
+    if (!((lo >= halo.lo[k] || halo.lo[k] <= global.lo[k]) && (hi <= halo.hi[k] || halo.hi[k] >= global.hi[k])))
+      return false;
   }
   return true;
 }
@@ -159,7 +160,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     if (!cell.infinite) {
       Ball b = circumball(p[0], p[1], p[2], p[3], scale);
       if (inside_halo(b, global, halo)) return true;
-      if (std::isinf(b.radius)) {  // nearly flat: the sphere from exact constructions
+      if (!(b.radius <= scale)) {  // nearly flat or huge: the sphere from exact constructions
         const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
         b = Ball{sure.center, sure.radius};
         if (inside_halo(b, global, halo)) return true;
@@ -194,26 +195,29 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       // direction from the exact centre, searched nearest to a first (the cell's neighbours
       // across the plane). The exact test is slow on such spheres: only for points beyond the
       // plane and in the exact ball (with a slack far above the rounding of these distances).
+      // A sphere beyond the range of doubles bounds nothing: every point not held is tested.
       const Point3& a = p[0];
       const Vec av{a.x, a.y, a.z};
-      const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
-      Vec u{sure.center[0] - a.x, sure.center[1] - a.y, sure.center[2] - a.z};
+      const bool bounded = std::isfinite(b.radius) && std::isfinite(b.center[0]) && std::isfinite(b.center[1]) &&
+                           std::isfinite(b.center[2]);
+      Vec u{b.center[0] - a.x, b.center[1] - a.y, b.center[2] - a.z};
       const double len = norm(u);
       for (double& x : u) x /= len;
       const double margin = 1e-9 * scale;
-      const double r2_sure = sure.radius * sure.radius * (1 + 1e-12);
+      const double r2_sure = b.radius * b.radius * (1 + 1e-12);
       buckets.search(
           [&](const Box3& box) {
-            return PointBuckets::max_plane_value(box, av, u) < -margin ||
-                           PointBuckets::box_distance2(box, sure.center) > r2_sure
+            return bounded && (PointBuckets::max_plane_value(box, av, u) < -margin ||
+                               PointBuckets::box_distance2(box, b.center) > r2_sure)
                        ? inf
                        : PointBuckets::box_distance2(box, av);
           },
           [&] { return inf; },
           [&](VertexId q, const Point3& x) {
-            const Vec d{x.x - sure.center[0], x.y - sure.center[1], x.z - sure.center[2]};
-            return u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
-                   d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure && !held(q) && violates(q) && take(q);
+            const Vec d{x.x - b.center[0], x.y - b.center[1], x.z - b.center[2]};
+            return (!bounded || (u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
+                                 d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure)) &&
+                   !held(q) && violates(q) && take(q);
           },
           &halo);
       return !violated;
@@ -244,9 +248,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     // point within the rounding band of the plane is a violator of value −∞ (points in the plane
     // first; CGAL then decides). The bound leaves such points out, so one is found only in a box
     // the search enters: the search still finds a violator whenever there is one, which is what
-    // certification needs, if not always the best. None: the facet is final. (Placing the band's
-    // points by exact predicates instead, a point in the plane outside the facet's circle no
-    // violator, as CGAL's test of an infinite cell says, broke a run: docs/tiles.md.)
+    // certification needs, if not always the best. None: the facet is final.
     const Vec av{a.x, a.y, a.z}, centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     buckets.search(
         [&](const Box3& box) {

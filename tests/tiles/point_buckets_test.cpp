@@ -188,5 +188,20 @@ TEST(PointBuckets, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAske
   }
 }
 
+TEST(PointBuckets, SearchEntersABoxWhoseBoundOrLimitIsNaN) {
+  // A degenerate query's arithmetic gives NaN: that must never leave points out unseen.
+  const std::vector<Point3> p = cloud(500, 29);
+  const PointBuckets index(p);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (double limit : {inf, nan}) {
+    std::size_t visited = 0;
+    index.search([&](const Box3&) { return nan; }, [&] { return limit; }, [&](VertexId, const Point3&) {
+      ++visited;
+      return false;
+    });
+    EXPECT_EQ(visited, p.size());
+  }
+}
+
 }  // namespace
 }  // namespace ishape

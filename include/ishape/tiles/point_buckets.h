@@ -63,8 +63,8 @@ class PointBuckets {
   void for_each_in(const Box3& b, F&& f) const;
 
   // A branch-and-bound search of the same k-d tree, for queries whose value is not a distance
-  // (the point a hull facet's global neighbour would be). A node is entered when
-  // bound(its tight box) is finite or −∞ and at most limit(), the child of smaller bound first;
+  // (the point a hull facet's global neighbour would be). A node is entered unless bound(its
+  // tight box) is +∞ or exceeds limit() (so a NaN enters it), the child of smaller bound first;
   // visit(id, point) is called for the points of entered leaves outside `skip`, and returning true
   // ends the search. bound must not exceed the value of any point in the box that may count, and
   // +∞ leaves the box out. While limit() is +∞ nothing but such boxes is left out.

@@ -1,0 +1,47 @@
+// The exact spheres behind the certification of nearly flat cells.
+#include "tiles/exact_sphere.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ishape {
+namespace {
+
+double distance(const std::array<double, 3>& c, const Point3& p) {
+  return std::sqrt((p.x - c[0]) * (p.x - c[0]) + (p.y - c[1]) * (p.y - c[1]) + (p.z - c[2]) * (p.z - c[2]));
+}
+
+TEST(SureCircumball, ANearlyFlatCellGetsItsFiniteFarSphere) {
+  // Four nearly collinear points of a 2·10^6-point elephant sample (a cell of a tile's
+  // triangulation, volume about 10^-23): the interval filter cannot decide the sign of the
+  // determinant, and the ball once came out with a NaN centre, which the halo test read as
+  // "inside" (a cell certified with a point in its sphere). The centre and radius here were
+  // computed with exact rationals (Python's fractions).
+  const Point3 p[4] = {{-0.23596766249925977, -0.18060769858434061, 0.11511490161572693},
+                       {-0.23137194329290744, -0.18540601491022118, 0.12129938145987607},
+                       {-0.22336230378505614, -0.19390628566505477, 0.1320548158221288},
+                       {-0.21722207561042717, -0.20025817622726175, 0.14032769298446765}};
+  const Point3 inside{-0.23260670251438167, -0.18413286337972345, 0.11963505778025393};  // depth 1.7·10^-5
+  const detail::SureBall b = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+  const double want[3] = {-3621368493499.834, -400995158010.53534, 2379940026726.84}, radius = 4351921577105.371;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.center[k], want[k], 1e-6 * radius);
+  EXPECT_GE(b.radius, radius * (1 - 1e-15));
+  EXPECT_LE(b.radius, radius * (1 + 1e-9));
+  for (const Point3& q : p) EXPECT_LE(distance(b.center, q), b.radius);
+  EXPECT_TRUE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], inside));
+  EXPECT_LE(distance(b.center, inside), b.radius);
+}
+
+TEST(SureCircumball, ARegularTetrahedronGetsItsSphere) {
+  const Point3 p[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  const detail::SureBall b = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(b.center[k], 0.0);
+  EXPECT_NEAR(b.radius, std::sqrt(3.0), 1e-9);
+  EXPECT_GE(b.radius, std::sqrt(3.0));
+  EXPECT_TRUE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], {0, 0, 1.7320508075688772}));  // just inside
+  EXPECT_FALSE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], {0, 0, 1.7320508075688774}));
+}
+
+}  // namespace
+}  // namespace ishape
