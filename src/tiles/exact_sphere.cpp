@@ -32,4 +32,13 @@ bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const
   auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
   return CGAL::side_of_bounded_sphere(P(p0), P(p1), P(p2), P(p3), P(q)) != CGAL::ON_UNBOUNDED_SIDE;
 }
+
+int hull_facet_side(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& q) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
+  const K::Point_3 a = P(p0), b = P(p1), c = P(p2), x = P(q);
+  const CGAL::Orientation o = CGAL::orientation(a, b, c, x);
+  if (o != CGAL::COPLANAR) return o == CGAL::POSITIVE ? 1 : -1;
+  return CGAL::coplanar_side_of_bounded_circle(a, b, c, x) != CGAL::ON_UNBOUNDED_SIDE ? 0 : -1;
+}
 }  // namespace ishape::detail

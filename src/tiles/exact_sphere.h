@@ -19,4 +19,10 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
 // violator too, for the perturbation to decide as in the global triangulation.
 bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q);
 
+// Where q lies for the hull facet p0 p1 p2, whose outside is where (p1 − p0) × (p2 − p0) points
+// (exact predicates): 1 strictly beyond its plane, 0 in the plane and inside or on the facet's
+// circumcircle, −1 otherwise. The infinite cell on the facet conflicts with q unless −1: the
+// test of CGAL's Delaunay triangulation, with a point on the circle counted as a violator.
+int hull_facet_side(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& q);
+
 }  // namespace ishape::detail

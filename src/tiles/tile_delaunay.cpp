@@ -245,10 +245,12 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     // numerator over its largest height when that numerator is positive (no point of the box in
     // the facet's circumball), at least its numerator over its least height when the box lies
     // beyond the plane, and may be −∞ otherwise; a box behind the plane holds no violator. A
-    // point within the rounding band of the plane is a violator of value −∞ (points in the plane
-    // first; CGAL then decides). The bound leaves such points out, so one is found only in a box
-    // the search enters: the search still finds a violator whenever there is one, which is what
-    // certification needs, if not always the best. None: the facet is final.
+    // point within the rounding band of the plane is placed by exact predicates, as CGAL tests
+    // an infinite cell: strictly beyond, in the plane and inside or on the facet's circle (a
+    // violator of value −∞: points in the plane first), or no violator. The bound leaves the
+    // band's points out, so one is found only in a box the search enters: the search still finds
+    // a violator whenever there is one, which is what certification needs, if not always the
+    // best. None: the facet is final.
     const Vec av{a.x, a.y, a.z}, centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     buckets.search(
         [&](const Box3& box) {
@@ -268,7 +270,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           const Vec d{x.x - centre[0], x.y - centre[1], x.z - centre[2]};
           const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
           double value = (d2 - r2) / std::max(height, std::numeric_limits<double>::min());
-          if (height <= margin) value = -inf, on_plane.push_back({d2, q});
+          if (height <= margin) {
+            const int side = detail::hull_facet_side(p[0], p[1], p[2], x);
+            if (side < 0) return false;
+            if (side == 0) value = -inf, on_plane.push_back({d2, q});
+          }
           if (best == kNone || value < best_value || (value == best_value && q < best)) best = q, best_value = value;
           return false;
         },

@@ -43,5 +43,15 @@ TEST(SureCircumball, ARegularTetrahedronGetsItsSphere) {
   EXPECT_FALSE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], {0, 0, 1.7320508075688774}));
 }
 
+TEST(HullFacetSide, PlacesPointsAsCgalTestsAnInfiniteCell) {
+  // The facet's outside is +z; its circumcircle has centre (0.5, 0.5, 0) and radius √0.5.
+  const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  EXPECT_EQ(detail::hull_facet_side(a, b, c, {0.2, 0.2, 1e-300}), 1);   // beyond, however little
+  EXPECT_EQ(detail::hull_facet_side(a, b, c, {0.2, 0.2, -1e-300}), -1);  // behind
+  EXPECT_EQ(detail::hull_facet_side(a, b, c, {0.5, 0.5, 0}), 0);       // in the plane, inside the circle
+  EXPECT_EQ(detail::hull_facet_side(a, b, c, {1, 1, 0}), 0);           // on the circle: a violator too
+  EXPECT_EQ(detail::hull_facet_side(a, b, c, {2, 2, 0}), -1);          // in the plane, outside
+}
+
 }  // namespace
 }  // namespace ishape
