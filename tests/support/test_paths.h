@@ -11,7 +11,7 @@ std::string shared_data_dir();
 // Path of the built ishape command line.
 std::string ishape_binary();
 
-// A fresh empty temporary directory for one test.
+// A fresh empty temporary directory for one test, removed when the test process exits.
 std::string temp_dir(const std::string& name);
 
 }  // namespace ishape::test
