@@ -19,7 +19,7 @@ struct Tile {
   std::vector<VertexId> owned;  // global ids, ascending
   TileDelaunay td;              // td.dt is empty while the triangulation is only in the store
   bool kept = true;             // td.dt stays in memory between the phases
-  std::vector<std::uint8_t> in_bc0, edge_done;  // per local triangle, per local edge
+  std::vector<bool> in_bc0, edge_done;  // per local triangle, per local edge (bits: they live across the closure)
   std::vector<TriangleId> work;
   std::vector<Triple> inbox, outbox;
 };

@@ -222,8 +222,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
       }
       const FlatDt3& dt = t.td.dt;
-      t.in_bc0.assign(dt.num_triangles(), 0);
-      t.edge_done.assign(dt.num_edges(), 0);
+      t.in_bc0.assign(dt.num_triangles(), false);
+      t.edge_done.assign(dt.num_edges(), false);
       if (options.store) {  // keep the triangulation while the budget allows
         const std::size_t bytes = bytes_of(dt);
         std::size_t was = kept_bytes.load();
@@ -276,7 +276,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         const FlatDt3& dt = t.td.dt;
         for (const Triple& g : t.inbox) {
           const TriangleId u = find_triangle(t, g);
-          if (!t.in_bc0[u]) t.in_bc0[u] = 1, t.work.push_back(u);
+          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u);
         }
         t.inbox.clear();
         while (!t.work.empty()) {
@@ -284,7 +284,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
           t.work.pop_back();
           for (EdgeId e : dt.tri_e[u]) {
             if (t.edge_done[e]) continue;
-            t.edge_done[e] = 1;
+            t.edge_done[e] = true;
             TriangleId b0 = kNone, b1 = kNone;
             for (TriangleId w : dt.triangles_around(e)) {
               if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
@@ -292,7 +292,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
             }
             for (TriangleId w : {b0, b1}) {
               if (w == kNone || t.in_bc0[w]) continue;
-              t.in_bc0[w] = 1;
+              t.in_bc0[w] = true;
               if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w);
               else t.outbox.push_back(global_triple(t, w));
             }
@@ -332,8 +332,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       t = Tile{};
       continue;
     }
-    std::vector<std::uint8_t>().swap(t.in_bc0);
-    std::vector<std::uint8_t>().swap(t.edge_done);
+    std::vector<bool>().swap(t.in_bc0);
+    std::vector<bool>().swap(t.edge_done);
     unload(t);
   }
   std::sort(r.triangles.begin(), r.triangles.end());
