@@ -24,6 +24,7 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
     slack = std::max(slack, x[k].second - x[k].first);
   }
   b.radius = (std::sqrt(r2) + 2 * slack) * (1 + 1e-12);
+  b.center_error = slack;  // the midpoint of an interval lies in it
   return b;
 }
 

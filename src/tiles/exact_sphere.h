@@ -10,8 +10,9 @@ namespace ishape::detail {
 // circumcentre and squared radius computed exactly (CGAL's exact kernel), rounded outward. The
 // radius is +inf (and the centre may be) when the sphere is beyond the range of doubles.
 struct SureBall {
-  std::array<double, 3> center;
+  std::array<double, 3> center;  // each coordinate within center_error of the exact one
   double radius;
+  double center_error;
 };
 SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3);
 

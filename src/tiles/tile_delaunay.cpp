@@ -160,9 +160,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     if (!cell.infinite) {
       Ball b = circumball(p[0], p[1], p[2], p[3], scale);
       if (inside_halo(b, global, halo)) return true;
+      double center_error = 0;  // of b.center, per coordinate, once it is the exact sphere's
       if (!(b.radius <= scale)) {  // nearly flat or huge: the sphere from exact constructions
         const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
         b = Ball{sure.center, sure.radius};
+        center_error = sure.center_error;
         if (inside_halo(b, global, halo)) return true;
       }
       auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
@@ -189,35 +191,53 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         }
         return !violated;
       }
-      // A sphere larger than the model (a nearly flat cell on a planar part, whose far centre
-      // makes distances round away): the half-space beyond the tangent plane at a vertex a,
-      // which contains the ball (|x−c| ≤ r and |a−c| = r give (x−a)·(c−a) ≥ |x−a|²/2 ≥ 0), its
-      // direction from the exact centre, searched nearest to a first (the cell's neighbours
-      // across the plane). The exact test is slow on such spheres: only for points beyond the
-      // plane and in the exact ball (with a slack far above the rounding of these distances).
-      // A sphere beyond the range of doubles bounds nothing: every point not held is tested.
+      // A sphere larger than the model (a nearly flat cell on a planar part, radii of 10^10 and
+      // more, where |x − c|² and r² cancel to nothing in doubles). A point x is placed by
+      // f(x) = |x − a|² − 2 (x − a)·w, w = c − a for a vertex a (exactly |x − c|² − r², a being on
+      // the sphere), which has no such cancellation: its rounding error, bounded by `tolerance`
+      // from the magnitudes of its terms and the centre's error, stays far below f except for
+      // points near the sphere, and only those get CGAL's exact test (slow on such cells: its
+      // filters fail). A box is left out when a lower bound of f over it exceeds its tolerance.
+      // Searched nearest to a first (the cell's neighbours). Without this, every point of a
+      // planar part had the exact test against each flat cell on it: 198 s for one tile of
+      // 2.8·10^4 points of a 2·10^7-point sample (docs/tiles.md). A sphere beyond the range
+      // where these products are finite bounds nothing: every point not held is tested.
       const Point3& a = p[0];
       const Vec av{a.x, a.y, a.z};
-      const bool bounded = std::isfinite(b.radius) && std::isfinite(b.center[0]) && std::isfinite(b.center[1]) &&
-                           std::isfinite(b.center[2]);
-      Vec u{b.center[0] - a.x, b.center[1] - a.y, b.center[2] - a.z};
-      const double len = norm(u);
-      for (double& x : u) x /= len;
-      const double margin = 1e-9 * scale;
-      const double r2_sure = b.radius * b.radius * (1 + 1e-12);
+      const Vec w{b.center[0] - a.x, b.center[1] - a.y, b.center[2] - a.z};
+      const bool bounded = b.radius < 1e150 && std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]);
+      const Vec aw{std::fabs(w[0]), std::fabs(w[1]), std::fabs(w[2])};
+      // Per coordinate, the error of w: the centre's, and the rounding of c − a.
+      const double w_error = center_error + 1e-15 * std::max({std::fabs(b.center[0]), std::fabs(b.center[1]),
+                                                              std::fabs(b.center[2]), std::fabs(a.x), std::fabs(a.y),
+                                                              std::fabs(a.z)});
+      // From Σ|d_k||w_k|, Σ|d_k| and |d|² for d = x − a: ten times the products' rounding bound.
+      auto tolerance = [&](double dw, double d1, double d2) { return 2e-14 * dw + 4 * w_error * d1 + 1e-14 * d2; };
       buckets.search(
           [&](const Box3& box) {
-            return bounded && (PointBuckets::max_plane_value(box, av, u) < -margin ||
-                               PointBuckets::box_distance2(box, b.center) > r2_sure)
-                       ? inf
-                       : PointBuckets::box_distance2(box, av);
+            const double near = PointBuckets::box_distance2(box, av);
+            if (!bounded) return near;
+            double dw = 0, d1 = 0, d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double dk = std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k]));
+              dw += dk * aw[k], d1 += dk, d2 += dk * dk;
+            }
+            const double lower = near - 2 * PointBuckets::max_plane_value(box, av, w);
+            return lower > tolerance(dw, d1, d2) ? inf : near;
           },
           [&] { return inf; },
           [&](VertexId q, const Point3& x) {
-            const Vec d{x.x - b.center[0], x.y - b.center[1], x.z - b.center[2]};
-            return (!bounded || (u[0] * (x.x - a.x) + u[1] * (x.y - a.y) + u[2] * (x.z - a.z) >= -margin &&
-                                 d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= r2_sure)) &&
-                   !held(q) && violates(q) && take(q);
+            if (held(q)) return false;
+            if (bounded) {
+              const Vec d = sub(x, a);
+              const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+              const double f = d2 - 2 * (d[0] * w[0] + d[1] * w[1] + d[2] * w[2]);
+              const double e = tolerance(std::fabs(d[0]) * aw[0] + std::fabs(d[1]) * aw[1] + std::fabs(d[2]) * aw[2],
+                                         std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]), d2);
+              if (f > e) return false;      // outside
+              if (f < -e) return take(q);   // inside
+            }
+            return violates(q) && take(q);
           },
           &halo);
       return !violated;
