@@ -1,5 +1,6 @@
 #include "delaunay_run.h"
 
+#include <algorithm>
 #include <stdlib.h>
 
 #include <chrono>
@@ -56,6 +57,10 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   constexpr double kOneTileBytesPerPoint = 2600;  // bench/ishape_bench_tiles: flat Delaunay + BC0
   const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
   const std::uint64_t flight_bytes = common.memory_limit / 4;
+  // What a tiled bc0 holds for the whole input besides the tiles: the points, their buckets and
+  // k-d tree, owners, candidates, BC0 and its classification (docs/tiles.md, "What breaks first").
+  constexpr double kGlobalBytesPerPoint = 200;
+  const double global_bytes = kGlobalBytesPerPoint * double(points.points.size());
   double tile_size = common.tile_size;
   if (tile_size < 0 && common.memory_limit > 0 && double(common.memory_limit) < one_tile_bytes) {
     const double per_tile = double(flight_bytes) / (kTileBytesPerOwnedPoint * worker_threads(common));
@@ -78,6 +83,11 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   if (points.points.size() < 4)
     throw InputError(input + ": only " + std::to_string(points.points.size()) +
                      " point(s); at least 4 are needed in 3D");
+  if (common.memory_limit > 0 && !common.quiet && global_bytes + double(flight_bytes) > double(common.memory_limit))
+    std::fprintf(stderr,
+                 "ishape: warning: --memory-limit %.0f MB will be exceeded: the points, their search structures "
+                 "and BC0 stay in memory, about %.0f MB for %zu points (per-tile point files are not built yet)\n",
+                 double(common.memory_limit) / 1048576.0, global_bytes / 1048576.0, points.points.size());
   TilingOptions options;
   options.tile_size = tile_size;
   options.keep_cells = stitch;
@@ -116,7 +126,11 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     store.emplace(work->path(), tiling_run_key(points.points, options));
     options.store = &*store;
     options.resume = common.resume;
-    if (common.memory_limit > 0) options.keep_bytes = common.memory_limit / 2;
+    // Triangulations stay in memory in what the limit leaves after the tiles in flight and the
+    // global arrays, at most half of it; the others are read back from the store.
+    if (common.memory_limit > 0)
+      options.keep_bytes = std::uint64_t(std::clamp(double(common.memory_limit) - double(flight_bytes) - global_bytes,
+                                                     0.0, double(common.memory_limit / 2)));
     if (!common.quiet)
       options.notice = [](const std::string& line) { std::fprintf(stderr, "ishape: warning: %s\n", line.c_str()); };
   }
