@@ -6,6 +6,11 @@
 #include <cmath>
 
 namespace ishape::detail {
+namespace {
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+Epick::Point_3 epick(const Point3& p) { return {p.x, p.y, p.z}; }
+}  // namespace
+
 SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3) {
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
   auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
@@ -29,15 +34,11 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
 }
 
 bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
-  return CGAL::side_of_bounded_sphere(P(p0), P(p1), P(p2), P(p3), P(q)) != CGAL::ON_UNBOUNDED_SIDE;
+  return CGAL::side_of_bounded_sphere(epick(p0), epick(p1), epick(p2), epick(p3), epick(q)) != CGAL::ON_UNBOUNDED_SIDE;
 }
 
 int hull_facet_side(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& q) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  auto P = [](const Point3& p) { return K::Point_3(p.x, p.y, p.z); };
-  const K::Point_3 a = P(p0), b = P(p1), c = P(p2), x = P(q);
+  const Epick::Point_3 a = epick(p0), b = epick(p1), c = epick(p2), x = epick(q);
   const CGAL::Orientation o = CGAL::orientation(a, b, c, x);
   if (o != CGAL::COPLANAR) return o == CGAL::POSITIVE ? 1 : -1;
   return CGAL::coplanar_side_of_bounded_circle(a, b, c, x) != CGAL::ON_UNBOUNDED_SIDE ? 0 : -1;
