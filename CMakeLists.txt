@@ -97,7 +97,7 @@ target_link_libraries(ishape_recon3d PUBLIC ishape_bc)
 
 # --- tiles: certified tile triangulations and the exact tiled BC0 (nanoflann for the halo estimate)
 add_library(ishape_tiles
-  src/tiles/point_buckets.cpp
+  src/tiles/point_index.cpp
   src/tiles/tile_delaunay.cpp
   src/tiles/tiled_bc0.cpp
   src/tiles/tiled_classify.cpp

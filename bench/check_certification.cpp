@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::sort(global.begin(), global.end());
   std::fprintf(stderr, "%s: %u points, %zu global cells\n", input.c_str(), n, global.size());
 
-  const PointBuckets buckets(points);
+  const PointIndex buckets(points);
   const TileGrid grid = make_tile_grid(buckets.box(), tile_size);
   std::vector<std::vector<VertexId>> owned(grid.size());
   for (VertexId v = 0; v < n; ++v) owned[grid.tile_of(points[v])].push_back(v);

@@ -110,7 +110,7 @@ double estimate_halo(std::span<const Point3> points, std::span<const VertexId> o
   return 2 * spacing[spacing.size() * 9 / 10];
 }
 
-TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointBuckets& buckets, const Box3& tile,
+TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets, const Box3& tile,
                                      std::span<const VertexId> owned, double initial_halo) {
   TileDelaunay out;
   const Box3& global = buckets.box();
@@ -215,14 +215,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       auto tolerance = [&](double dw, double d1, double d2) { return 2e-14 * dw + 4 * w_error * d1 + 1e-14 * d2; };
       buckets.search(
           [&](const Box3& box) {
-            const double near = PointBuckets::box_distance2(box, av);
+            const double near = PointIndex::box_distance2(box, av);
             if (!bounded) return near;
             double dw = 0, d1 = 0, d2 = 0;
             for (int k = 0; k < 3; ++k) {
               const double dk = std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k]));
               dw += dk * aw[k], d1 += dk, d2 += dk * dk;
             }
-            const double lower = near - 2 * PointBuckets::max_plane_value(box, av, w);
+            const double lower = near - 2 * PointIndex::max_plane_value(box, av, w);
             return lower > tolerance(dw, d1, d2) ? inf : near;
           },
           [&] { return inf; },
@@ -274,13 +274,13 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     const Vec av{a.x, a.y, a.z}, centre{a.x + o[0], a.y + o[1], a.z + o[2]};
     buckets.search(
         [&](const Box3& box) {
-          const double hi = PointBuckets::max_plane_value(box, av, n);
+          const double hi = PointIndex::max_plane_value(box, av, n);
           if (hi < -margin) return inf;
-          const double numerator = PointBuckets::box_distance2(box, centre) - r2;
+          const double numerator = PointIndex::box_distance2(box, centre) - r2;
           if (numerator > 0)
             return std::min(numerator / std::max(hi, std::numeric_limits<double>::min()),
                             std::numeric_limits<double>::max());
-          const double lo = PointBuckets::min_plane_value(box, av, n);
+          const double lo = PointIndex::min_plane_value(box, av, n);
           return lo > margin ? numerator / lo : -inf;
         },
         [&] { return best == kNone ? inf : best_value; },

@@ -145,7 +145,7 @@ bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  const PointBuckets buckets(points);
+  const PointIndex buckets(points);
   r.grid = make_tile_grid(buckets.box(), options.tile_size);
   std::vector<std::uint32_t> tile_of(points.size());
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles

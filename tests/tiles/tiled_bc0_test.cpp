@@ -159,7 +159,7 @@ TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
   std::vector<Point3> raw;
   for (int i = 0; i < 2000; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
   const std::vector<Point3> points = canonical(raw);
-  const PointBuckets buckets(points);
+  const PointIndex buckets(points);
   Box3 tile{{0.4, 0.4, 0.4}, {0.6, 0.6, 0.6}};
   std::vector<VertexId> owned;
   for (VertexId v = 0; v < points.size(); ++v)
@@ -194,7 +194,7 @@ TEST(TileDelaunay, EachCallStartsFromCleanMarksAlsoAfterOneThatThrew) {
   for (int i = 0; i < 1500; ++i) flat_raw.push_back({synth::uniform01(seed), synth::uniform01(seed), 0.0});
   const std::vector<Point3> points = canonical(raw), flat = canonical(flat_raw);
   ASSERT_EQ(points.size(), flat.size());  // the same size: the thread's array is reused as is
-  const PointBuckets buckets(points), flat_buckets(flat);
+  const PointIndex buckets(points), flat_buckets(flat);
   const Box3 tile{{0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}};
   auto owned_in = [](std::span<const Point3> p, const Box3& b) {
     std::vector<VertexId> owned;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "ishape/delaunay/flat_dt3.h"
-#include "ishape/tiles/point_buckets.h"
+#include "ishape/tiles/point_index.h"
 
 namespace ishape {
 
@@ -37,7 +37,7 @@ struct TileDelaunay {
 
 // `owned` ascending global ids inside `tile`; `buckets` index all `points`. `initial_halo` < 0:
 // estimated from the spacing of the owned points (k nearest neighbours, nanoflann).
-TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointBuckets& buckets,
+TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets,
                                      const Box3& tile, std::span<const VertexId> owned,
                                      double initial_halo = -1);
 

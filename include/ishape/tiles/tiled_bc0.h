@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ishape/label/classify_bc0.h"
-#include "ishape/tiles/point_buckets.h"
+#include "ishape/tiles/point_index.h"
 #include "ishape/tiles/tile_store.h"
 
 namespace ishape {

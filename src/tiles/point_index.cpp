@@ -1,4 +1,4 @@
-#include "ishape/tiles/point_buckets.h"
+#include "ishape/tiles/point_index.h"
 
 #include <nanoflann.hpp>
 
@@ -44,24 +44,23 @@ using SubsetKdTree =
 
 // The k-d tree over all points: nodes in preorder (the left child follows its parent), each with
 // the tight box of its points, split at the median of the box's widest axis down to leaves of at
-// most 16 points. Leaves keep their points' coordinates next to each other (cache-friendly scans).
-struct PointBuckets::Tree {
+// most 16 points. Leaves read the coordinates from the caller's array through their ids: a copy
+// in leaf order scanned about 5% faster but cost 24 bytes a point (480 MB at 2·10^7 points).
+struct PointIndex::Tree {
   struct Node {
     Box3 box;
-    std::uint32_t begin, end;  // range in ids / xyz
+    std::uint32_t begin, end;  // range in ids
     std::uint32_t right;       // index of the right child; 0 for a leaf
   };
   std::vector<Node> nodes;
   std::vector<VertexId> ids;
-  std::vector<Point3> xyz;  // points[ids[i]]
+  std::span<const Point3> points;
 
-  explicit Tree(std::span<const Point3> points) {
+  explicit Tree(std::span<const Point3> points) : points(points) {
     ids.resize(points.size());
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = VertexId(i);
     nodes.reserve(2 * points.size() / 8 + 1);
     if (!points.empty()) build(points, 0, std::uint32_t(points.size()));
-    xyz.resize(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) xyz[i] = points[ids[i]];
   }
 
   std::uint32_t build(std::span<const Point3> points, std::uint32_t b, std::uint32_t e) {
@@ -120,8 +119,9 @@ struct PointBuckets::Tree {
     if (skip && skip->contains(node.box)) return;
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const double d = distance2(xyz[i], c);
-        if (d <= best.worst() && !(skip && skip->contains(xyz[i]))) best.offer(d, ids[i]);
+        const Point3& p = points[ids[i]];
+        const double d = distance2(p, c);
+        if (d <= best.worst() && !(skip && skip->contains(p))) best.offer(d, ids[i]);
       }
       return;
     }
@@ -141,8 +141,9 @@ struct PointBuckets::Tree {
     if (skip && skip->contains(node.box)) return;
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const double d = distance2(xyz[i], c);
-        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(xyz[i])) && accept(f, ids[i])) best.offer(d, ids[i]);
+        const Point3& p = points[ids[i]];
+        const double d = distance2(p, c);
+        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(p)) && accept(f, ids[i])) best.offer(d, ids[i]);
       }
       return;
     }
@@ -164,8 +165,10 @@ struct PointBuckets::Tree {
     const Node& node = nodes[at];
     if (skip && skip->contains(node.box)) return false;
     if (node.right == 0) {
-      for (std::uint32_t i = node.begin; i < node.end; ++i)
-        if (!(skip && skip->contains(xyz[i])) && s.visit(ids[i], xyz[i])) return true;
+      for (std::uint32_t i = node.begin; i < node.end; ++i) {
+        const Point3& p = points[ids[i]];
+        if (!(skip && skip->contains(p)) && s.visit(ids[i], p)) return true;
+      }
       return false;
     }
     std::uint32_t first = at + 1, second = node.right;
@@ -176,7 +179,7 @@ struct PointBuckets::Tree {
   }
 };
 
-PointBuckets::~PointBuckets() = default;
+PointIndex::~PointIndex() = default;
 
 struct PointSubsetTree::Tree {
   SubsetCloud cloud;
@@ -196,7 +199,7 @@ std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t
   return found;
 }
 
-std::size_t PointBuckets::nearest_accepted_impl(const std::array<double, 3>& c, double r2, std::size_t k, VertexId* ids,
+std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, double r2, std::size_t k, VertexId* ids,
                                                 double* d2, bool (*accept)(void*, VertexId), void* f,
                                                 const Box3* skip) const {
   if (k == 0 || tree_->nodes.empty()) return 0;
@@ -205,12 +208,12 @@ std::size_t PointBuckets::nearest_accepted_impl(const std::array<double, 3>& c, 
   return best.size;
 }
 
-void PointBuckets::search(Search& s, const Box3* skip) const {
+void PointIndex::search(Search& s, const Box3* skip) const {
   if (tree_->nodes.empty()) return;
   if (Tree::enter(s.bound(tree_->nodes[0].box), s)) tree_->search(0, s, skip);
 }
 
-std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
+std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
                                   const Box3* skip) const {
   if (k == 0 || tree_->nodes.empty()) return 0;
   Tree::Best best{k, 0, ids, d2};
@@ -218,56 +221,12 @@ std::size_t PointBuckets::nearest(const std::array<double, 3>& c, std::size_t k,
   return best.size;
 }
 
-PointBuckets::PointBuckets(std::span<const Point3> points, double per_bucket) : points_(points) {
+PointIndex::PointIndex(std::span<const Point3> points) : points_(points) {
   box_ = bounding_box(points);
-  double extent[3], volume = 1;
-  const double floor = std::max(box_.diagonal(), 1e-300) * 1e-6;  // flat boxes still get a grid
-  for (int k = 0; k < 3; ++k) extent[k] = std::max(box_.hi[k] - box_.lo[k], floor), volume *= extent[k];
-  const double buckets = std::max(1.0, double(points.size()) / per_bucket);
-  const double side = std::cbrt(volume / buckets);
-  for (int k = 0; k < 3; ++k) {
-    dims_[k] = int(std::clamp(std::ceil(extent[k] / side), 1.0, 2048.0));
-    step_[k] = extent[k] / dims_[k];
-  }
-  const std::size_t nb = std::size_t(dims_[0]) * dims_[1] * dims_[2];
-  std::vector<std::uint32_t> of(points.size());
-  begin_.assign(nb + 1, 0);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto c = cell_of({points[i].x, points[i].y, points[i].z});
-    of[i] = std::uint32_t(bucket_index(c[0], c[1], c[2]));
-    ++begin_[of[i] + 1];
-  }
-  for (std::size_t q = 0; q < nb; ++q) begin_[q + 1] += begin_[q];
-  ids_.resize(points.size());
-  std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
-  for (std::size_t i = 0; i < points.size(); ++i) ids_[fill[of[i]]++] = VertexId(i);  // ascending per bucket
-  const double inf = std::numeric_limits<double>::infinity();
-  const Box3 empty{{inf, inf, inf}, {-inf, -inf, -inf}};
-  tight_.assign(nb, empty);
-  for (int i = 0; i < dims_[0]; ++i)
-    for (int j = 0; j < dims_[1]; ++j)
-      for (int k = 0; k < dims_[2]; ++k) {
-        const std::size_t q = bucket_index(i, j, k);
-        Box3& t = tight_[q];
-        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s) {
-          const Point3& p = points[ids_[s]];
-          const double c[3] = {p.x, p.y, p.z};
-          for (int a = 0; a < 3; ++a) t.lo[a] = std::min(t.lo[a], c[a]), t.hi[a] = std::max(t.hi[a], c[a]);
-        }
-      }
   tree_ = std::make_unique<Tree>(points);
 }
 
-std::array<int, 3> PointBuckets::cell_of(const std::array<double, 3>& p) const {
-  std::array<int, 3> c;
-  for (int k = 0; k < 3; ++k) {
-    const double x = (p[k] - box_.lo[k]) / step_[k];
-    c[k] = x <= 0 ? 0 : x >= dims_[k] - 1 ? dims_[k] - 1 : int(x);
-  }
-  return c;
-}
-
-double PointBuckets::box_distance2(const Box3& b, const std::array<double, 3>& c) {
+double PointIndex::box_distance2(const Box3& b, const std::array<double, 3>& c) {
   double d = 0;
   for (int k = 0; k < 3; ++k) {
     const double e = c[k] < b.lo[k] ? b.lo[k] - c[k] : c[k] > b.hi[k] ? c[k] - b.hi[k] : 0;
@@ -276,13 +235,13 @@ double PointBuckets::box_distance2(const Box3& b, const std::array<double, 3>& c
   return d;
 }
 
-double PointBuckets::max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
+double PointIndex::max_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
   double v = 0;
   for (int k = 0; k < 3; ++k) v += n[k] * ((n[k] >= 0 ? b.hi[k] : b.lo[k]) - a[k]);
   return v;
 }
 
-double PointBuckets::min_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
+double PointIndex::min_plane_value(const Box3& b, const std::array<double, 3>& a, const std::array<double, 3>& n) {
   double v = 0;
   for (int k = 0; k < 3; ++k) v += n[k] * ((n[k] >= 0 ? b.lo[k] : b.hi[k]) - a[k]);
   return v;

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "ishape/tiles/point_buckets.h"
+#include "ishape/tiles/point_index.h"
 
 namespace ishape {
 namespace {
@@ -50,9 +50,9 @@ std::vector<VertexId> brute_nearest(const std::vector<Point3>& p, const Vec& c, 
   return ids;
 }
 
-TEST(PointBuckets, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
+TEST(PointIndex, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
   const std::vector<Point3> p = cloud(5000, 7);
-  const PointBuckets index(p);
+  const PointIndex index(p);
   const Box3 skip{{-0.3, -0.2, -0.4}, {0.25, 0.5, 0.1}};  // closed; x = 0.25 lies on its face
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
@@ -71,9 +71,9 @@ TEST(PointBuckets, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
   }
 }
 
-TEST(PointBuckets, NearestAcceptedMatchesBruteForceWithinTheRadius) {
+TEST(PointIndex, NearestAcceptedMatchesBruteForceWithinTheRadius) {
   const std::vector<Point3> p = cloud(3000, 3);
-  const PointBuckets index(p);
+  const PointIndex index(p);
   const Box3 skip{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.2, 1.2);
@@ -105,13 +105,13 @@ double plane_value(const Point3& p, const Vec& a, const Vec& n) {
   return n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]);
 }
 
-TEST(PointBuckets, SearchFindsTheLeastValueBeyondAPlane) {
+TEST(PointIndex, SearchFindsTheLeastValueBeyondAPlane) {
   // value(q) = (|q − c|² − r²) / height(q) over the points beyond the plane (height > 0): the
   // point a hull facet's global neighbour would be. Lower bound over a box: the least numerator
   // over the largest height when that numerator is positive, over the least height when the box
   // lies beyond the plane, −∞ otherwise; +∞ behind the plane.
   const std::vector<Point3> p = cloud(4000, 13);
-  const PointBuckets index(p);
+  const PointIndex index(p);
   const Box3 skip{{-0.4, -0.4, -0.4}, {0.3, 0.3, 0.3}};
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -134,9 +134,9 @@ TEST(PointBuckets, SearchFindsTheLeastValueBeyondAPlane) {
       std::size_t visited = 0;
       index.search(
           [&](const Box3& box) {
-            const double hi = PointBuckets::max_plane_value(box, a, n), lo = PointBuckets::min_plane_value(box, a, n);
+            const double hi = PointIndex::max_plane_value(box, a, n), lo = PointIndex::min_plane_value(box, a, n);
             if (hi <= 0) return inf;
-            const double numerator = PointBuckets::box_distance2(box, c) - r2;
+            const double numerator = PointIndex::box_distance2(box, c) - r2;
             if (numerator > 0) return numerator / hi;
             return lo > 0 ? numerator / lo : -inf;
           },
@@ -161,9 +161,9 @@ TEST(PointBuckets, SearchFindsTheLeastValueBeyondAPlane) {
   }
 }
 
-TEST(PointBuckets, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAsked) {
+TEST(PointIndex, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAsked) {
   const std::vector<Point3> p = cloud(3000, 19);
-  const PointBuckets index(p);
+  const PointIndex index(p);
   const Box3 skip{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -171,7 +171,7 @@ TEST(PointBuckets, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAske
   for (int q = 0; q < 100; ++q) {
     const Vec a{u(rng), u(rng), u(rng)}, n{u(rng), u(rng), u(rng)};
     std::vector<VertexId> beyond, expected;
-    auto bound = [&](const Box3& box) { return PointBuckets::max_plane_value(box, a, n) < 0 ? inf : -inf; };
+    auto bound = [&](const Box3& box) { return PointIndex::max_plane_value(box, a, n) < 0 ? inf : -inf; };
     index.search(bound, [&] { return inf; }, [&](VertexId v, const Point3& x) {
       if (plane_value(x, a, n) >= 0) beyond.push_back(v);
       return false;
@@ -188,10 +188,10 @@ TEST(PointBuckets, SearchWithoutALimitVisitsEveryPointNotLeftOutAndStopsWhenAske
   }
 }
 
-TEST(PointBuckets, SearchEntersABoxWhoseBoundOrLimitIsNaN) {
+TEST(PointIndex, SearchEntersABoxWhoseBoundOrLimitIsNaN) {
   // A degenerate query's arithmetic gives NaN: that must never leave points out unseen.
   const std::vector<Point3> p = cloud(500, 29);
-  const PointBuckets index(p);
+  const PointIndex index(p);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   for (double limit : {inf, nan}) {
     std::size_t visited = 0;

@@ -1,6 +1,7 @@
-// include/ishape/tiles/point_buckets.h
+// include/ishape/tiles/point_index.h
 #pragma once
 #include <array>
+#include <limits>
 #include <memory>
 #include <span>
 #include <type_traits>
@@ -30,16 +31,16 @@ struct Box3 {
 };
 Box3 bounding_box(std::span<const Point3> points);
 
-// The points in a fine grid of buckets (about `per_bucket` points each on average over the
-// bounding box), each bucket with the tight box of its points, and a k-d tree over them: what the
-// tiles' halo certification asks, "which points may lie in this ball, which are nearest, which
-// is the best beyond this plane?", answered conservatively without scanning every point.
-class PointBuckets {
+// A k-d tree over the points whose nodes keep the tight box of their points: what the tiles'
+// halo certification asks, "which points lie in this box, which may lie in this ball, which are
+// nearest, which is the best beyond this plane?", answered conservatively without scanning every
+// point. It refers to the caller's points (which must outlive it) and adds about 12 bytes a point.
+class PointIndex {
  public:
-  PointBuckets(std::span<const Point3> points, double per_bucket = 16);
-  ~PointBuckets();
-  PointBuckets(const PointBuckets&) = delete;
-  PointBuckets& operator=(const PointBuckets&) = delete;
+  explicit PointIndex(std::span<const Point3> points);
+  ~PointIndex();
+  PointIndex(const PointIndex&) = delete;
+  PointIndex& operator=(const PointIndex&) = delete;
 
   const Box3& box() const { return box_; }
   // The k points nearest to `center`, nearest first (ties by id), into ids and squared
@@ -58,7 +59,7 @@ class PointBuckets {
                                F&& accept, const Box3* skip = nullptr) const {
     return nearest_accepted_impl(center, r2, k, ids, d2, &call<std::remove_reference_t<F>>, &accept, skip);
   }
-  // Calls f(id) for every point inside `b` (closed).
+  // Calls f(id) for every point inside `b` (closed), in the tree's order.
   template <class F>
   void for_each_in(const Box3& b, F&& f) const;
 
@@ -101,16 +102,9 @@ class PointBuckets {
   static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
   std::size_t nearest_accepted_impl(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids,
                                     double* d2, bool (*accept)(void*, VertexId), void* f, const Box3* skip) const;
-  std::array<int, 3> cell_of(const std::array<double, 3>& p) const;
-  std::size_t bucket_index(int i, int j, int k) const { return (std::size_t(i) * dims_[1] + j) * dims_[2] + k; }
 
   std::span<const Point3> points_;
   Box3 box_;
-  std::array<int, 3> dims_{1, 1, 1};
-  std::array<double, 3> step_{};
-  std::vector<std::uint32_t> begin_;  // CSR over buckets
-  std::vector<VertexId> ids_;
-  std::vector<Box3> tight_;            // per bucket (empty buckets: lo > hi)
   struct Tree;
   std::unique_ptr<Tree> tree_;
 };
@@ -123,7 +117,7 @@ class PointSubsetTree {
   ~PointSubsetTree();
   PointSubsetTree(const PointSubsetTree&) = delete;
   PointSubsetTree& operator=(const PointSubsetTree&) = delete;
-  // As PointBuckets::nearest, among the subset (ids are the points' own ids).
+  // As PointIndex::nearest, among the subset (ids are the points' own ids).
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2) const;
 
  private:
@@ -132,15 +126,18 @@ class PointSubsetTree {
 };
 
 template <class F>
-void PointBuckets::for_each_in(const Box3& b, F&& f) const {
-  const auto lo = cell_of(b.lo), hi = cell_of(b.hi);
-  for (int i = lo[0]; i <= hi[0]; ++i)
-    for (int j = lo[1]; j <= hi[1]; ++j)
-      for (int k = lo[2]; k <= hi[2]; ++k) {
-        const std::size_t q = bucket_index(i, j, k);
-        for (std::uint32_t s = begin_[q]; s < begin_[q + 1]; ++s)
-          if (b.contains(points_[ids_[s]])) f(ids_[s]);
-      }
+void PointIndex::for_each_in(const Box3& b, F&& f) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  search([&](const Box3& box) {  // 0 where the boxes meet, +∞ (left out) elsewhere
+        for (int k = 0; k < 3; ++k)
+          if (box.hi[k] < b.lo[k] || box.lo[k] > b.hi[k]) return inf;
+        return 0.0;
+      },
+      [] { return inf; },
+      [&](VertexId id, const Point3& p) {
+        if (b.contains(p)) f(id);
+        return false;
+      });
 }
 
 }  // namespace ishape
