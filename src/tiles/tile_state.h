@@ -17,8 +17,12 @@ using Triple = std::array<VertexId, 3>;
 
 struct Tile {
   std::vector<VertexId> owned;  // global ids, ascending
-  TileDelaunay td;              // td.dt is empty while the triangulation is only in the store
-  bool kept = true;             // td.dt stays in memory between the phases
+  // td.dt, td.global and td.owned are empty while the tile is only in the store (not kept).
+  TileDelaunay td;
+  bool kept = true;             // td stays in memory between the phases
+  std::size_t held = 0;         // td.global.size()
+  std::size_t candidates = 0;   // its local Kruskal candidates (read back from the store)
+  std::size_t bc0_owned = 0;    // BC0 triangles it owns (closed so far)
   std::vector<bool> in_bc0, edge_done;  // per local triangle, per local edge (bits: they live across the closure)
   std::vector<TriangleId> work;
   std::vector<Triple> inbox, outbox;
@@ -45,10 +49,10 @@ inline TriangleId find_triangle(const Tile& t, const Triple& g) {
 
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
                 std::vector<std::array<VertexId, 4>> cells);
-// Makes td.dt present, reading it back from the store when it was dropped.
+// Makes td present, reading it back from the store when it was dropped.
 void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
           std::atomic<std::size_t>& reloads);
-// Drops td.dt again unless it is kept in memory.
+// Drops td again unless it is kept in memory.
 void unload(Tile& t);
 
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.

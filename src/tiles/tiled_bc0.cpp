@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "ishape/bc/spanning_triangles.h"
@@ -91,17 +92,33 @@ FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& glo
   return flat_dt3_from_cells(std::move(p), std::move(cells));
 }
 
+// Whether a stored record is the tile of these owned points.
+bool holds_owned(const TileRecord& r, const std::vector<VertexId>& owned) {
+  std::size_t k = 0;
+  for (std::size_t q = 0; q < r.global.size(); ++q)
+    if (r.owned[q] && (k >= owned.size() || owned[k++] != r.global[q])) return false;
+  return k == owned.size();
+}
+
 void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
           std::atomic<std::size_t>& reloads) {
   if (t.kept || t.td.dt.num_cells() > 0) return;
   TileRecord r = options.store->read_or_throw(grid_tile);
-  if (r.global != t.td.global) throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
+  if (!holds_owned(r, t.owned) || r.global.size() != t.held)
+    throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
+  t.td.global = std::move(r.global);
+  t.td.owned = std::move(r.owned);
   t.td.dt = rebuild(points, t.td.global, std::move(r.cells));
   ++reloads;
 }
 
+// The vertex ids go with the triangulation: kept for every tile, they were 4–5 bytes per held
+// point for the whole run (about 300 MB at 2·10^7 points).
 void unload(Tile& t) {
-  if (!t.kept) t.td.dt = FlatDt3{};
+  if (t.kept) return;
+  t.td.dt = FlatDt3{};
+  std::vector<VertexId>().swap(t.td.global);
+  std::vector<std::uint8_t>().swap(t.td.owned);
 }
 }  // namespace tiles_internal
 
@@ -129,10 +146,7 @@ namespace {
 // Takes a stored tile instead of computing it, if it holds exactly the tile's owned points.
 bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
                  std::vector<std::pair<double, Triple>>& candidates) {
-  std::vector<VertexId> owned_ids;
-  for (std::size_t q = 0; q < rec.global.size(); ++q)
-    if (rec.owned[q]) owned_ids.push_back(rec.global[q]);
-  if (owned_ids != t.owned) return false;
+  if (!holds_owned(rec, t.owned)) return false;
   t.td.global = std::move(rec.global);
   t.td.owned = std::move(rec.owned);
   t.td.rounds = rec.rounds;
@@ -145,8 +159,9 @@ bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  const PointIndex buckets(points);
-  r.grid = make_tile_grid(buckets.box(), options.tile_size);
+  // The k-d tree over all points serves the triangulations only (about 12 bytes a point).
+  std::optional<PointIndex> index(std::in_place, points);
+  r.grid = make_tile_grid(index->box(), options.tile_size);
   std::vector<std::uint32_t> tile_of(points.size());
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
   std::vector<Tile> tiles;
@@ -203,7 +218,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
       }
       if (!done) {
-        t.td = certified_tile_delaunay(points, buckets, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
+        t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
         const FlatDt3& dt = t.td.dt;
         std::vector<TriangleId> mine;
         for (TriangleId u = 0; u < dt.num_triangles(); ++u)
@@ -222,6 +237,9 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
       }
       const FlatDt3& dt = t.td.dt;
+      t.held = t.td.global.size();
+      t.candidates = candidates[i].size();
+      if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
       t.in_bc0.assign(dt.num_triangles(), false);
       t.edge_done.assign(dt.num_edges(), false);
       if (options.store) {  // keep the triangulation while the budget allows
@@ -239,14 +257,33 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   });
   });
-  for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.td.global.size();
+  for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held;
   r.resumed = resumed, r.recomputed = recomputed;
+  index.reset();
 
   end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
+  // With a store, the candidates were dropped as each tile was written (about 22 bytes a point
+  // for the whole phase) and are read back here, a block of tiles at a time.
   std::vector<std::pair<double, Triple>> all;
-  for (auto& c : candidates) all.insert(all.end(), c.begin(), c.end()), c = {};
+  std::size_t total = 0;
+  for (const Tile& t : tiles) total += t.candidates;
+  all.reserve(total);
+  constexpr std::size_t kReadBlock = 64;
+  for (std::size_t first = 0; first < tiles.size(); first += kReadBlock) {
+    const std::size_t last = std::min(tiles.size(), first + kReadBlock);
+    if (options.store)
+      arena.execute([&] {
+        tbb::parallel_for(first, last, [&](std::size_t i) {
+          candidates[i] = options.store->read_or_throw(grid_id[i]).candidates;
+          if (candidates[i].size() != tiles[i].candidates)
+            throw TileStoreError(options.store->path(grid_id[i]) + ": holds other candidates");
+        });
+      });
+    for (std::size_t i = first; i < last; ++i)
+      all.insert(all.end(), candidates[i].begin(), candidates[i].end()), std::vector<std::pair<double, Triple>>().swap(candidates[i]);
+  }
   r.candidates = all.size();
   std::sort(all.begin(), all.end());
   {
@@ -276,7 +313,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         const FlatDt3& dt = t.td.dt;
         for (const Triple& g : t.inbox) {
           const TriangleId u = find_triangle(t, g);
-          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u);
+          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned;
         }
         t.inbox.clear();
         while (!t.work.empty()) {
@@ -293,7 +330,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
             for (TriangleId w : {b0, b1}) {
               if (w == kNone || t.in_bc0[w]) continue;
               t.in_bc0[w] = true;
-              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w);
+              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned;
               else t.outbox.push_back(global_triple(t, w));
             }
           }
@@ -310,7 +347,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   }
 
   end_phase("closure", "gathering");
-  // The result, and every cell once (from the tile owning its smallest vertex).
+  // The result, and every cell once (from the tile owning its smallest vertex). Reserved exactly:
+  // growing, BC0 (12 bytes a triangle, about 2.3 triangles a point) would be copied on the way.
+  std::size_t bc0_size = 0;
+  for (const Tile& t : tiles) bc0_size += t.bc0_owned;
+  r.triangles.reserve(bc0_size);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
@@ -336,6 +377,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     std::vector<bool>().swap(t.edge_done);
     unload(t);
   }
+  if (r.triangles.size() != bc0_size) throw std::logic_error("tiled BC0: the tiles own other triangles than they closed");
   std::sort(r.triangles.begin(), r.triangles.end());
   end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
