@@ -15,6 +15,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <mutex>
 
 #include "ishape/core/union_find.h"
 #include "tile_state.h"
@@ -230,9 +231,13 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   struct Owned {
     std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
     std::vector<std::array<VertexId, 2>> deflated_edge_ends;  // global
-    std::vector<std::array<std::uint32_t, 2>> closed_pairs;   // BC0 indices sharing an owned edge
   };
   std::vector<Owned> owned(nt);
+  // CC: the non-deflated BC0 triangles joined through shared edges, as each tile finds the pairs
+  // (listed until the end, the pairs were about 12 bytes a point; the union's result does not
+  // depend on the order of the unions).
+  CompactSets closed(r.triangles.size());
+  std::mutex closed_mutex;
   for_each_tile([&](std::size_t i) {
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
@@ -247,6 +252,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       if (w.bc[u]) bc.push_back(u);
     const Bc0Classification local = classify_bc0(dt, bc, outside);
     Owned& o = owned[i];
+    std::vector<std::array<std::uint32_t, 2>> closed_pairs;  // BC0 indices sharing an owned edge
     std::vector<std::uint32_t> index_of(dt.num_triangles(), kNone);  // local BC position
     for (std::size_t k = 0; k < bc.size(); ++k) {
       index_of[bc[k]] = std::uint32_t(k);
@@ -271,10 +277,12 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
         if (index_of[u] == kNone || local.triangle_deflated[index_of[u]]) continue;
         const std::uint32_t g = bc0.find(global_triple(t, u));
         if (first == kNone) first = g;
-        else o.closed_pairs.push_back({first, g});
+        else closed_pairs.push_back({first, g});
       }
     }
     unload(t);
+    const std::lock_guard<std::mutex> lock(closed_mutex);
+    for (const auto& p : closed_pairs) closed.unite(p[0], p[1]);
   });
 
   // Counts and components.
@@ -301,13 +309,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       cl.deflated_components += involved[v] && uf.find(v) == v;
     }
   }
-  {  // CC: the other BC triangles, through shared edges
-    CompactSets uf(r.triangles.size());
-    for (const Owned& o : owned)
-      for (const auto& p : o.closed_pairs) uf.unite(p[0], p[1]);
-    for (std::uint32_t k = 0; k < r.triangles.size(); ++k)
-      cl.closed_components += !cl.triangle_deflated[k] && uf.find(k) == k;
-  }
+  for (std::uint32_t k = 0; k < r.triangles.size(); ++k)  // CC
+    cl.closed_components += !cl.triangle_deflated[k] && closed.find(k) == k;
 }
 
 }  // namespace ishape::tiles_internal
