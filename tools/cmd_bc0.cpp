@@ -123,7 +123,9 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
 int run_bc0(const Bc0Options& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
-  const PointSet points = load_points(o.input, timer, o.common);
+  PointSet points = load_points(o.input, timer, o.common);
+  // Nothing here reports input positions (reconstruct's point lists do): 8 bytes a point freed.
+  std::vector<std::uint64_t>().swap(points.first_input_index);
   if (points.dim == 2 && o.common.tile_size > 0)
     throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
   return points.dim == 2 ? run_bc0_2d(o, points, timer) : run_bc0_3d(o, points, timer);

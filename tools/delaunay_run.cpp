@@ -107,8 +107,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   if (show_progress(common))
     options.phase_started = [&](const char* phase) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-      std::fprintf(stderr, "ishape: tiles: %s (at %.1f s, %.0f MB in use)\n", phase, s,
-                   double(current_rss_bytes()) / 1e6);
+      std::fprintf(stderr, "ishape: tiles: %s (at %.1f s, %.0f MB in use, peak so far %.0f MB)\n", phase, s,
+                   double(current_rss_bytes()) / 1e6, double(peak_rss_bytes()) / 1e6);
     };
   timer.start("tiles");
   const TileGrid grid = make_tile_grid(bounding_box(points.points), tile_size);
