@@ -227,8 +227,7 @@ FlatDt3 GrowingDt3::flatten(std::span<const VertexId> sorted_ids, std::vector<Po
     if (dt.is_infinite(v)) return inf;
     return VertexId(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v->info().id) - sorted_ids.begin());
   };
-  // Cell ids in CGAL's order, kept in the cells' stamps for the moment (reset below, and pass
-  // numbers start at 1, so a later open_cells() is not misled).
+  // Cell ids in CGAL's order, kept in the cells' stamps (the structure goes right after).
   std::vector<std::array<VertexId, 4>> cells;
   std::vector<std::array<CellId, 4>> neighbours;
   cells.reserve(dt.number_of_cells());
@@ -240,7 +239,9 @@ FlatDt3 GrowingDt3::flatten(std::span<const VertexId> sorted_ids, std::vector<Po
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
     neighbours.push_back({c->neighbor(0)->info().stamp, c->neighbor(1)->info().stamp, c->neighbor(2)->info().stamp,
                           c->neighbor(3)->info().stamp});
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info().stamp = 0;
+  // CGAL's structure (about 700 bytes a point) goes before the flat arrays are built: alive
+  // together they were most of a tile's peak.
+  impl_ = std::make_unique<Impl>();
   return flat_dt3_from_cells(std::move(points), std::move(cells), std::move(neighbours));
 }
 

@@ -28,6 +28,15 @@ struct Tile {
   std::vector<Triple> inbox, outbox;
 };
 
+// The tile (its index among the non-empty tiles) owning a point: computed from the grid each
+// time, not stored (4 bytes a point).
+struct OwnerOf {
+  const TileGrid& grid;
+  const std::vector<std::uint32_t>& slot;  // grid tile -> index among the non-empty tiles
+  std::span<const Point3> points;
+  std::uint32_t operator()(VertexId v) const { return slot[grid.tile_of(points[v])]; }
+};
+
 inline Triple global_triple(const Tile& t, TriangleId u) {
   const auto& v = t.td.dt.tri_v[u];
   return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
@@ -57,7 +66,7 @@ void unload(Tile& t);
 
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
-                    const std::vector<std::uint32_t>& tile_of, std::span<const Point3> points,
+                    const OwnerOf& tile_of, std::span<const Point3> points,
                     const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r);
 
 }  // namespace ishape::tiles_internal

@@ -162,17 +162,16 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // The k-d tree over all points serves the triangulations only (about 12 bytes a point).
   std::optional<PointIndex> index(std::in_place, points);
   r.grid = make_tile_grid(index->box(), options.tile_size);
-  std::vector<std::uint32_t> tile_of(points.size());
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
   std::vector<Tile> tiles;
   std::vector<std::uint32_t> grid_id;
   for (VertexId v = 0; v < points.size(); ++v) {
     const std::uint32_t g = r.grid.tile_of(points[v]);
     if (slot[g] == kNone) slot[g] = std::uint32_t(tiles.size()), tiles.emplace_back(), grid_id.push_back(g);
-    tile_of[v] = slot[g];
     tiles[slot[g]].owned.push_back(v);  // ascending
   }
   r.tiles = tiles.size();
+  const OwnerOf tile_of{r.grid, slot, points};
   for (const Tile& t : tiles) r.largest_tile = std::max(r.largest_tile, t.owned.size());
   // Tiles in flight: TBB's threads, or fewer when their estimated memory must fit flight_bytes.
   int in_flight = tbb::this_task_arena::max_concurrency();
@@ -292,7 +291,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       const bool joins = uf.find(g[0]) != uf.find(g[1]) || uf.find(g[0]) != uf.find(g[2]);
       if (!joins) continue;
       uf.unite(g[0], g[1]), uf.unite(g[0], g[2]);
-      tiles[tile_of[g[0]]].inbox.push_back(g);
+      tiles[tile_of(g[0])].inbox.push_back(g);
       ++r.spanning;
     }
   }
@@ -341,7 +340,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   });
     for (Tile& t : tiles) {  // deliver in tile order
       r.messages += t.outbox.size();
-      for (const Triple& g : t.outbox) tiles[tile_of[g[0]]].inbox.push_back(g);
+      for (const Triple& g : t.outbox) tiles[tile_of(g[0])].inbox.push_back(g);
       t.outbox.clear();
     }
   }

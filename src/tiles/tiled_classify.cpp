@@ -125,7 +125,7 @@ CellId find_cell(const Tile& t, const Quad& g, VertexId global_inf) {
 }  // namespace
 
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
-                    const std::vector<std::uint32_t>& tile_of, std::span<const Point3> points,
+                    const OwnerOf& tile_of, std::span<const Point3> points,
                     const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r) {
   const std::size_t nt = tiles.size();
   const VertexId global_inf = VertexId(points.size());
@@ -201,7 +201,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   // 2: each owner answers the questions about its cells.
   std::vector<std::vector<Request>> to_owner(nt);
   for (std::size_t i = 0; i < nt; ++i) {
-    for (const Request& q : asked[i]) to_owner[tile_of[q.cell[0]]].push_back(q);
+    for (const Request& q : asked[i]) to_owner[tile_of(q.cell[0])].push_back(q);
     std::vector<Request>().swap(asked[i]);
   }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order

@@ -47,7 +47,8 @@ class GrowingDt3 {
   void mark_final(const OpenCell& cell);
 
   // The triangulation as flat arrays: vertex i is the point of sorted_ids[i] (which holds exactly
-  // the inserted ids, ascending), so `points` are those points in that order.
+  // the inserted ids, ascending), so `points` are those points in that order. Consumes the
+  // triangulation: this object is empty afterwards.
   FlatDt3 flatten(std::span<const VertexId> sorted_ids, std::vector<Point3> points);
 
  private:
