@@ -1,4 +1,4 @@
-// The point index the tiles fetch from, against brute force: nearest points with and without a
+// The point index the tiles fetch from, against brute force: the points in a box, nearest points with and without a
 // skipped box, the nearest points a filter accepts within a radius, and the branch-and-bound search (a hull facet's best
 // neighbour beyond its plane; every point beyond a plane; stopping early).
 #include <gtest/gtest.h>
@@ -48,6 +48,30 @@ std::vector<VertexId> brute_nearest(const std::vector<Point3>& p, const Vec& c, 
   std::vector<VertexId> ids;
   for (std::size_t i = 0; i < std::min(k, all.size()); ++i) ids.push_back(all[i].second);
   return ids;
+}
+
+TEST(PointIndex, ForEachInVisitsExactlyThePointsOfAClosedBoxOnce) {
+  const std::vector<Point3> p = cloud(3000, 11);
+  const PointIndex index(p);
+  const std::vector<Box3> boxes = {
+      {{-0.3, -0.2, -0.5}, {0.4, 0.1, 0.5}},
+      {{0.25, -1, -1}, {0.25, 1, 1}},  // a flat box on the plane x = 0.25 that many points share
+      {{2, 2, 2}, {3, 3, 3}},          // outside
+      {{-1, -1, -1}, {1, 1, 1}},       // everything
+  };
+  std::vector<std::size_t> sizes;
+  for (const Box3& b : boxes) {
+    std::vector<VertexId> got, want;
+    index.for_each_in(b, [&](VertexId v) { got.push_back(v); });
+    for (VertexId v = 0; v < p.size(); ++v)
+      if (b.contains(p[v])) want.push_back(v);
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, want);
+    sizes.push_back(want.size());
+  }
+  EXPECT_GT(sizes[1], 400u);  // the flat box holds the points with x = 0.25 (every 7th)
+  EXPECT_EQ(sizes[2], 0u);
+  EXPECT_EQ(sizes[3], p.size());
 }
 
 TEST(PointIndex, NearestWithAndWithoutASkippedBoxMatchesBruteForce) {
