@@ -1,12 +1,13 @@
 // Step 5 of the tiled run: BC0's classification (label/classify_bc0.h) without the stitched
 // triangulation. Every global cell is owned by one tile (the one of its smallest vertex), and a
 // tile holds the exact star of each of its owned points, so:
-//  1. each tile joins its owned cells into pieces across non-BC facets and lists the facets its
-//     owned cells share with cells owned elsewhere (each such facet is listed by exactly two
-//     tiles); one union-find over all pieces, joined across the non-BC listed facets, gives C_ext
-//     (the pieces connected to an infinite cell);
-//  2. each tile asks the owners of the other cells in its owned points' stars whether they are
-//     outside;
+//  1. each tile joins its owned cells into pieces across non-BC facets and lists the non-BC
+//     facets its owned cells share with cells owned elsewhere (each such facet is listed by
+//     exactly two tiles); one union-find over all pieces, joined across the listed facets, gives
+//     C_ext (the pieces connected to an infinite cell);
+//  2. the other cells in a tile's owned points' stars take their status from a piece of the tile
+//     joined to them through such cells (TileView::region), and the rest are asked of their
+//     owners, one question per region;
 //  3. each tile classifies its triangulation with those outside cells (classify_bc0 with
 //     given_outside) and keeps what it owns: triangles and edges by their smallest vertex,
 //     vertices; the components (OC through vertices, CC through edges) are joined globally.
@@ -51,12 +52,18 @@ struct Request {  // is this cell outside? (asked of its owner)
   CellId from_cell;  // local in the asking tile
 };
 
-// What one tile's pass over its triangulation sees: its BC triangles (local ids) and its owned
-// cells in pieces.
+// What one tile's pass over its triangulation sees: its BC triangles (local ids), its owned
+// cells in pieces, and its needed cells in regions: joined across non-BC facets between needed
+// cells (global cells, and so are those adjacencies), so every cell of a region has the same
+// status. A needed cell it does not own takes its status from a piece its region holds, and only
+// the regions without one are asked of their owners, one question each (asked per cell, the
+// questions were about 2.4 per point at 5·10^5 points, 24 bytes each, and grow as tiles shrink).
 struct TileView {
   std::vector<std::uint8_t> bc;        // per local triangle; exact on the facets of needed cells
   std::vector<std::uint32_t> piece;    // per local cell: its piece if owned, else kNone
   std::uint32_t pieces = 0;
+  std::vector<std::uint32_t> region;   // per needed cell: its region's smallest cell; else kNone
+  std::vector<std::uint32_t> region_piece;  // per region (at its smallest cell): a piece in it, or kNone
 };
 
 bool owned_cell(const Tile& t, CellId c) {
@@ -103,6 +110,24 @@ TileView view_of(const Tile& t, const Bc0Index& bc0) {
   w.piece.assign(dt.num_cells(), kNone);
   for (CellId c = 0; c < dt.num_cells(); ++c)  // the smallest member is the root: met first
     if (owned_cell(t, c)) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
+  sets.reset(dt.num_cells());
+  std::vector<std::uint8_t> needed(dt.num_cells());
+  for (CellId c = 0; c < dt.num_cells(); ++c) needed[c] = needed_cell(t, c);
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (!needed[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = dt.cell_n[c][i];
+      const TriangleId u = dt.cell_t[c][i];
+      if (d > c && needed[d] && !(u != kNone && w.bc[u])) sets.unite(c, d);
+    }
+  }
+  w.region.assign(dt.num_cells(), kNone);
+  w.region_piece.assign(dt.num_cells(), kNone);
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (!needed[c]) continue;
+    const CellId r = w.region[c] = sets.find(c);
+    if (w.piece[c] != kNone && w.region_piece[r] == kNone) w.region_piece[r] = w.piece[c];
+  }
   return w;
 }
 
@@ -154,15 +179,15 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     pieces[i] = w.pieces;
     for (CellId c = 0; c < dt.num_cells(); ++c) {
       if (w.piece[c] == kNone) {
-        if (needed_cell(t, c)) {
-          const Quad g = global_quad(t, c, global_inf);
-          asked[i].push_back({g, std::uint32_t(i), c});
-        }
+        if (w.region[c] == c && w.region_piece[c] == kNone)
+          asked[i].push_back({global_quad(t, c, global_inf), std::uint32_t(i), c});
         continue;
       }
       if (dt.is_infinite(c)) infinite[i].push_back(w.piece[c]);
       for (int k = 0; k < 4; ++k) {
-        if (w.piece[dt.cell_n[c][k]] != kNone) continue;
+        // A BC facet joins nothing, and both tiles see it as one (it is a facet of a cell each owns).
+        const TriangleId u = dt.cell_t[c][k];
+        if (w.piece[dt.cell_n[c][k]] != kNone || (u != kNone && w.bc[u])) continue;
         Triple f;
         int m = 0;
         for (int q = 0; q < 4; ++q)
@@ -189,8 +214,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     for (std::size_t k = 0; k < all.size(); k += 2) {
       if (k + 1 >= all.size() || all[k + 1].first != all[k].first || (k + 2 < all.size() && all[k + 2].first == all[k].first))
         throw std::logic_error("tiled classification: a facet between tiles is not listed by exactly two");
-      const Triple& f = all[k].first;
-      if (f[2] == global_inf || bc0.find(f) == kNone) outside_sets.unite(all[k].second, all[k + 1].second);
+      outside_sets.unite(all[k].second, all[k + 1].second);
     }
   }
   std::vector<std::uint8_t> outside_root(base[nt], 0);
@@ -246,7 +270,12 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     std::vector<std::uint8_t> outside(dt.num_cells(), 0);
     for (CellId c = 0; c < dt.num_cells(); ++c)
       if (w.piece[c] != kNone) outside[c] = piece_outside(i, w.piece[c]);
-    for (const auto& [c, o] : told[i]) outside[c] = o;
+    for (const auto& [c, o] : told[i]) outside[c] = o;  // the regions without a piece, at their root
+    for (CellId c = 0; c < dt.num_cells(); ++c) {
+      if (w.piece[c] != kNone || w.region[c] == kNone) continue;
+      const CellId r = w.region[c];
+      outside[c] = w.region_piece[r] != kNone ? piece_outside(i, w.region_piece[r]) : outside[r];
+    }
     std::vector<TriangleId> bc;
     for (TriangleId u = 0; u < dt.num_triangles(); ++u)
       if (w.bc[u]) bc.push_back(u);
