@@ -93,9 +93,18 @@ thread_local std::vector<std::uint8_t> PointMarks::shared_;
 thread_local bool PointMarks::busy_ = false;
 }  // namespace
 
-double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile) {
+double estimate_halo(std::span<const Point3> points, const PointIndex& index, std::span<const VertexId> owned) {
   constexpr std::size_t k = 9;  // the point itself and 8 neighbours
-  if (owned.size() < k) return tile.diagonal();
+  if (owned.size() < k) {
+    double widest = 0;
+    for (VertexId v : owned) {
+      VertexId idx[k];
+      double d2[k];
+      const std::size_t found = index.nearest({points[v].x, points[v].y, points[v].z}, k, idx, d2);
+      widest = std::max(widest, std::sqrt(d2[found - 1]));
+    }
+    return 2 * widest;
+  }
   const PointSubsetTree tree(points, std::vector<VertexId>(owned.begin(), owned.end()));
   const std::size_t samples = std::min<std::size_t>(256, owned.size());
   std::vector<double> spacing;
@@ -115,7 +124,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   TileDelaunay out;
   const Box3& global = buckets.box();
   const double scale = global.diagonal();
-  double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, owned, tile);
+  double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, buckets, owned);
   out.initial_halo = h;
   // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may give
   // up a point at a time: after kPatientRounds each open cell fetches up to 16 violators, after

@@ -42,7 +42,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                                      double initial_halo = -1);
 
 // Owned-point spacing estimate: twice the 90th percentile of the distance to the 8th nearest
-// owned neighbour over a sample of at most 256 owned points; the tile's diagonal when fewer than 9.
-double estimate_halo(std::span<const Point3> points, std::span<const VertexId> owned, const Box3& tile);
+// owned neighbour over a sample of at most 256 owned points. With fewer than 9 owned points (a
+// tile that catches a few points at its corner), twice the largest distance to the 8th nearest
+// of all points (`index`): the tile's diagonal, as before, made the halo box of a 5-point tile
+// of a 2·10^7-point sample hold 984 651 points (1.3 GB).
+double estimate_halo(std::span<const Point3> points, const PointIndex& index, std::span<const VertexId> owned);
 
 }  // namespace ishape
