@@ -74,7 +74,7 @@ PointSet load_points(const std::string& path, StageTimer& timer, const CommonOpt
 
 // Under --memory-limit, one warning line when the run's peak resident memory (VmHWM) went above
 // the limit: the limit plans the tiles and the store, but the points and the global arrays
-// (about 200 bytes a point for bc0, the whole triangulation for reconstruct) are not bounded.
+// (about 120 bytes a point for bc0, the whole triangulation for reconstruct) are not bounded.
 void warn_if_over_memory_limit(const CommonOptions& common);
 
 // Seconds per stage and their total, as a JSON object.

@@ -57,9 +57,11 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   constexpr double kOneTileBytesPerPoint = 2600;  // bench/ishape_bench_tiles: flat Delaunay + BC0
   const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
   const std::uint64_t flight_bytes = common.memory_limit / 4;
-  // What a tiled bc0 holds for the whole input besides the tiles: the points, their buckets and
-  // k-d tree, owners, candidates, BC0 and its classification (docs/tiles.md, "What breaks first").
-  constexpr double kGlobalBytesPerPoint = 200;
+  // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
+  // "Session 12"): during the triangulations the points and their k-d tree (about 56 bytes a
+  // point measured at 2·10^7), after them BC0 (28), the points and the classification's arrays
+  // and lists (estimated, about 90 together).
+  constexpr double kGlobalBytesPerPoint = 120;
   const double global_bytes = kGlobalBytesPerPoint * double(points.points.size());
   double tile_size = common.tile_size;
   if (tile_size < 0 && common.memory_limit > 0 && double(common.memory_limit) < one_tile_bytes) {
@@ -85,8 +87,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                      " point(s); at least 4 are needed in 3D");
   if (common.memory_limit > 0 && !common.quiet && global_bytes + double(flight_bytes) > double(common.memory_limit))
     std::fprintf(stderr,
-                 "ishape: warning: --memory-limit %.0f MB will be exceeded: the points, their search structures "
-                 "and BC0 stay in memory, about %.0f MB for %zu points (per-tile point files are not built yet)\n",
+                 "ishape: warning: --memory-limit %.0f MB may be exceeded: the points, BC0 and its classification "
+                 "stay in memory, about %.0f MB for %zu points (per-tile point files are not built yet)\n",
                  double(common.memory_limit) / 1048576.0, global_bytes / 1048576.0, points.points.size());
   TilingOptions options;
   options.tile_size = tile_size;
