@@ -114,26 +114,7 @@ struct PointIndex::Tree {
     }
   };
 
-  void nearest(std::uint32_t at, const std::array<double, 3>& c, Best& best, const Box3* skip) const {
-    const Node& node = nodes[at];
-    if (skip && skip->contains(node.box)) return;
-    if (node.right == 0) {
-      for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const Point3& p = points[ids[i]];
-        const double d = distance2(p, c);
-        if (d <= best.worst() && !(skip && skip->contains(p))) best.offer(d, ids[i]);
-      }
-      return;
-    }
-    const std::uint32_t a = at + 1, b = node.right;
-    const double da = box_distance2(nodes[a].box, c), db = box_distance2(nodes[b].box, c);
-    const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
-    const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= best.worst()) nearest(first, c, best, skip);
-    if (d_second <= best.worst()) nearest(second, c, best, skip);
-  }
-
-  // As nearest, among the points within r2 that accept takes (asked only of points that could
+  // The k nearest among the points within r2 that accept takes (asked only of points that could
   // still enter the k best).
   void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double r2, Best& best,
                         bool (*accept)(void*, VertexId), void* f, const Box3* skip) const {
@@ -214,11 +195,8 @@ void PointIndex::search(Search& s, const Box3* skip) const {
 }
 
 std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
-                                  const Box3* skip) const {
-  if (k == 0 || tree_->nodes.empty()) return 0;
-  Tree::Best best{k, 0, ids, d2};
-  tree_->nearest(0, c, best, skip);
-  return best.size;
+                                const Box3* skip) const {
+  return nearest_accepted(c, std::numeric_limits<double>::infinity(), k, ids, d2, [](VertexId) { return true; }, skip);
 }
 
 PointIndex::PointIndex(std::span<const Point3> points) : points_(points) {
