@@ -165,6 +165,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"points_per_tile", double(points.points.size()) / double(tiled.tiles)},
                 {"halo_rounds", hist},
                 {"local_points_per_point", double(tiled.local_points) / double(points.points.size())},
+                {"most_points_held_by_a_tile", tiled.most_held},
                 {"kruskal_candidates", tiled.candidates},
                 {"closure_rounds", tiled.closure_rounds},
                 {"closure_messages", tiled.messages},

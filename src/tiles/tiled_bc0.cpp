@@ -264,7 +264,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   });
   });
-  for (const Tile& t : tiles) r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held;
+  for (const Tile& t : tiles)
+    r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
   r.resumed = resumed, r.recomputed = recomputed;
   index.reset();
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <thread>
 
 #include "ishape/synth/curves2d.h"
@@ -193,7 +194,15 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
   const Result tiled = run("bc0 " + fb + " -o " + tb + " -q --threads 2 --tile-size 0.7 --report " + dir() + "/tiled.json");
   EXPECT_EQ(tiled.code, 0) << tiled.err;
   EXPECT_EQ(slurp(ba), slurp(tb));
-  EXPECT_NE(slurp(dir() + "/tiled.json").find("\"closure_rounds\""), std::string::npos);
+  const std::string tiled_report = slurp(dir() + "/tiled.json");
+  EXPECT_NE(tiled_report.find("\"closure_rounds\""), std::string::npos);
+  auto number = [&](const std::string& key) {  // a whole number of the report, or -1
+    std::smatch m;
+    return std::regex_search(tiled_report, m, std::regex("\"" + key + "\": ([0-9]+)")) ? std::stol(m[1]) : -1L;
+  };
+  // The tile that held the most held at least its own points (halos included, so more).
+  EXPECT_GT(number("most_points_held_by_a_tile"), number("largest_tile_points")) << tiled_report;
+  EXPECT_GT(number("largest_tile_points"), 0) << tiled_report;
   EXPECT_EQ(run("reconstruct " + fb + " -o " + ta + " -q --threads 2 --tile-size 0.7").code, 0);
   EXPECT_EQ(slurp(pa), slurp(ta));
   // The greedy BC0 does not tile; 2D input is not tiled.

@@ -89,6 +89,7 @@ struct TiledBc0 {
   std::size_t resumed = 0, recomputed = 0;          // tiles read from the store, damaged files redone
   std::size_t reloads = 0;                          // triangulations read back from the store
   std::size_t largest_tile = 0;                     // owned points of the largest tile
+  std::size_t most_held = 0;                        // points held by the tile that held the most
   int tiles_in_flight = 0;                          // the bound flight_bytes gave (0: none)
   // With options.classify: what classify_bc0 gives on the global triangulation, computed tile by
   // tile (docs/tiles.md): triangle_deflated in the order of `triangles`, umbrellas and
