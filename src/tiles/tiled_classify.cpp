@@ -91,9 +91,11 @@ Quad global_quad(const Tile& t, CellId c, VertexId global_inf) {
 TileView view_of(const Tile& t, const Bc0Index& bc0) {
   const FlatDt3& dt = t.td.dt;
   TileView w;
+  std::vector<std::uint8_t> needed(dt.num_cells());
+  for (CellId c = 0; c < dt.num_cells(); ++c) needed[c] = needed_cell(t, c);
   w.bc.assign(dt.num_triangles(), 0);
   for (CellId c = 0; c < dt.num_cells(); ++c) {
-    if (!needed_cell(t, c)) continue;
+    if (!needed[c]) continue;
     for (TriangleId u : dt.cell_t[c])
       if (u != kNone && !w.bc[u]) w.bc[u] = bc0.find(global_triple(t, u)) != kNone ? 1 : 2;
   }
@@ -111,8 +113,6 @@ TileView view_of(const Tile& t, const Bc0Index& bc0) {
   for (CellId c = 0; c < dt.num_cells(); ++c)  // the smallest member is the root: met first
     if (owned_cell(t, c)) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
   sets.reset(dt.num_cells());
-  std::vector<std::uint8_t> needed(dt.num_cells());
-  for (CellId c = 0; c < dt.num_cells(); ++c) needed[c] = needed_cell(t, c);
   for (CellId c = 0; c < dt.num_cells(); ++c) {
     if (!needed[c]) continue;
     for (int i = 0; i < 4; ++i) {
