@@ -1,6 +1,7 @@
 #include "ishape/tiles/point_index.h"
 
 #include <nanoflann.hpp>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,50 +45,65 @@ using SubsetKdTree =
 
 // The k-d tree over all points: nodes in preorder (the left child follows its parent), each with
 // the tight box of its points, split at the median of the box's widest axis down to leaves of at
-// most 16 points. Leaves read the coordinates from the caller's array through their ids: a copy
-// in leaf order scanned about 5% faster but cost 24 bytes a point (480 MB at 2·10^7 points).
+// most 32 points (16 was no faster and has twice the nodes). The tree keeps its own copy of the points in leaf order, with their ids: at
+// 2·10^7 points, reading them through their ids from the caller's (lexicographic) array missed
+// the cache at nearly every point and made a tile's ball searches twice as slow (docs/tiles.md).
+// The node layout depends on the number of points alone, so both halves of a node are built in
+// parallel into their own ranges of nodes and the tree is the same for any number of threads.
 struct PointIndex::Tree {
+  static constexpr std::uint32_t kLeafSize = 32;
   struct Node {
     Box3 box;
-    std::uint32_t begin, end;  // range in ids
+    std::uint32_t begin, end;  // range in entries
     std::uint32_t right;       // index of the right child; 0 for a leaf
   };
+  struct Entry {
+    Point3 p;
+    VertexId id;
+  };
   std::vector<Node> nodes;
-  std::vector<VertexId> ids;
-  std::span<const Point3> points;
+  std::vector<Entry> entries;
 
-  explicit Tree(std::span<const Point3> points) : points(points) {
-    ids.resize(points.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = VertexId(i);
-    nodes.reserve(2 * points.size() / 8 + 1);
-    if (!points.empty()) build(points, 0, std::uint32_t(points.size()));
+  explicit Tree(std::span<const Point3> points) {
+    entries.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) entries[i] = {points[i], VertexId(i)};
+    if (points.empty()) return;
+    nodes.resize(node_count(std::uint32_t(points.size())));
+    build(0, 0, std::uint32_t(points.size()));
   }
 
-  std::uint32_t build(std::span<const Point3> points, std::uint32_t b, std::uint32_t e) {
-    const std::uint32_t at = std::uint32_t(nodes.size());
-    nodes.push_back({bounding_box_of(points, b, e), b, e, 0});
-    if (e - b <= 16) return at;
-    const Box3 box = nodes[at].box;
+  // Nodes of the subtree over m points.
+  static std::uint32_t node_count(std::uint32_t m) {
+    return m <= kLeafSize ? 1 : 1 + node_count(m / 2) + node_count(m - m / 2);
+  }
+
+  void build(std::uint32_t at, std::uint32_t b, std::uint32_t e) {
+    nodes[at] = {bounding_box_of(b, e), b, e, 0};
+    if (e - b <= kLeafSize) return;
+    const Box3& box = nodes[at].box;
     int axis = 0;
     for (int k = 1; k < 3; ++k)
       if (box.hi[k] - box.lo[k] > box.hi[axis] - box.lo[axis]) axis = k;
     const std::uint32_t mid = b + (e - b) / 2;
-    auto coord = [&](VertexId v) { return axis == 0 ? points[v].x : axis == 1 ? points[v].y : points[v].z; };
-    std::nth_element(ids.begin() + b, ids.begin() + mid, ids.begin() + e, [&](VertexId u, VertexId v) {
-      const double cu = coord(u), cv = coord(v);
-      return cu < cv || (cu == cv && u < v);
-    });
-    build(points, b, mid);
-    const std::uint32_t right = build(points, mid, e);
+    auto coord = [axis](const Entry& x) { return axis == 0 ? x.p.x : axis == 1 ? x.p.y : x.p.z; };
+    std::nth_element(entries.begin() + b, entries.begin() + mid, entries.begin() + e,
+                     [&](const Entry& u, const Entry& v) {
+                       const double cu = coord(u), cv = coord(v);
+                       return cu < cv || (cu == cv && u.id < v.id);
+                     });
+    const std::uint32_t right = at + 1 + node_count(mid - b);
     nodes[at].right = right;
-    return at;
+    if (e - b > (1u << 16))
+      tbb::parallel_invoke([&] { build(at + 1, b, mid); }, [&] { build(right, mid, e); });
+    else
+      build(at + 1, b, mid), build(right, mid, e);
   }
 
-  Box3 bounding_box_of(std::span<const Point3> points, std::uint32_t b, std::uint32_t e) const {
+  Box3 bounding_box_of(std::uint32_t b, std::uint32_t e) const {
     const double inf = std::numeric_limits<double>::infinity();
     Box3 box{{inf, inf, inf}, {-inf, -inf, -inf}};
     for (std::uint32_t i = b; i < e; ++i) {
-      const Point3& p = points[ids[i]];
+      const Point3& p = entries[i].p;
       box.lo[0] = std::min(box.lo[0], p.x), box.hi[0] = std::max(box.hi[0], p.x);
       box.lo[1] = std::min(box.lo[1], p.y), box.hi[1] = std::max(box.hi[1], p.y);
       box.lo[2] = std::min(box.lo[2], p.z), box.hi[2] = std::max(box.hi[2], p.z);
@@ -122,9 +138,9 @@ struct PointIndex::Tree {
     if (skip && skip->contains(node.box)) return;
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const Point3& p = points[ids[i]];
-        const double d = distance2(p, c);
-        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(p)) && accept(f, ids[i])) best.offer(d, ids[i]);
+        const Entry& x = entries[i];
+        const double d = distance2(x.p, c);
+        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(x.p)) && accept(f, x.id)) best.offer(d, x.id);
       }
       return;
     }
@@ -147,8 +163,8 @@ struct PointIndex::Tree {
     if (skip && skip->contains(node.box)) return false;
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const Point3& p = points[ids[i]];
-        if (!(skip && skip->contains(p)) && s.visit(ids[i], p)) return true;
+        const Entry& x = entries[i];
+        if (!(skip && skip->contains(x.p)) && s.visit(x.id, x.p)) return true;
       }
       return false;
     }
@@ -199,7 +215,7 @@ std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, V
   return nearest_accepted(c, std::numeric_limits<double>::infinity(), k, ids, d2, [](VertexId) { return true; }, skip);
 }
 
-PointIndex::PointIndex(std::span<const Point3> points) : points_(points) {
+PointIndex::PointIndex(std::span<const Point3> points) {
   box_ = bounding_box(points);
   tree_ = std::make_unique<Tree>(points);
 }

@@ -1,6 +1,7 @@
 // The point index the tiles fetch from, against brute force: the points in a box, nearest points with and without a
 // skipped box, the nearest points a filter accepts within a radius, and the branch-and-bound search (a hull facet's best
-// neighbour beyond its plane; every point beyond a plane; stopping early).
+// neighbour beyond its plane; every point beyond a plane; stopping early); a tree independent of the number of threads
+// that built it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <limits>
 #include <random>
 #include <vector>
+
+#include <tbb/task_arena.h>
 
 #include "ishape/tiles/point_index.h"
 
@@ -225,6 +228,22 @@ TEST(PointIndex, SearchEntersABoxWhoseBoundOrLimitIsNaN) {
     });
     EXPECT_EQ(visited, p.size());
   }
+}
+
+TEST(PointIndex, TheTreeDoesNotDependOnTheThreadsThatBuiltIt) {
+  // Large enough for the parallel build: the same answers, in the same order, from one thread.
+  const std::vector<Point3> p = cloud(200000, 31);
+  const PointIndex index(p);
+  std::vector<std::vector<VertexId>> visits(2);
+  const Box3 b{{-0.3, -0.2, -0.5}, {0.4, 0.1, 0.5}};
+  index.for_each_in(b, [&](VertexId v) { visits[0].push_back(v); });
+  tbb::task_arena one(1);
+  one.execute([&] {
+    const PointIndex serial(p);
+    serial.for_each_in(b, [&](VertexId v) { visits[1].push_back(v); });
+  });
+  EXPECT_GT(visits[0].size(), 1000u);
+  EXPECT_EQ(visits[0], visits[1]);  // the tree's order
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ Box3 bounding_box(std::span<const Point3> points);
 // A k-d tree over the points whose nodes keep the tight box of their points: what the tiles'
 // halo certification asks, "which points lie in this box, which may lie in this ball, which are
 // nearest, which is the best beyond this plane?", answered conservatively without scanning every
-// point. It refers to the caller's points (which must outlive it) and adds about 17 bytes a point.
+// point. It keeps its own copy of the points in its leaves' order (about 40 bytes a point).
 class PointIndex {
  public:
   explicit PointIndex(std::span<const Point3> points);
@@ -103,7 +103,6 @@ class PointIndex {
   std::size_t nearest_accepted_impl(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids,
                                     double* d2, bool (*accept)(void*, VertexId), void* f, const Box3* skip) const;
 
-  std::span<const Point3> points_;
   Box3 box_;
   struct Tree;
   std::unique_ptr<Tree> tree_;
