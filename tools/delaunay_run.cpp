@@ -58,9 +58,9 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
   const std::uint64_t flight_bytes = common.memory_limit / 4;
   // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
-  // "Session 12"): during the triangulations the points and their k-d tree (about 56 bytes a
-  // point measured at 2·10^7), after them BC0 (28), the points and the classification's arrays
-  // and lists (estimated, about 90 together).
+  // "Session 12"): during the triangulations the points and their k-d tree with its own copy
+  // of them (about 80 bytes a point at 2·10^7), after them BC0 (28), the points and the
+  // classification's arrays and lists (estimated, about 90 together).
   constexpr double kGlobalBytesPerPoint = 120;
   const double global_bytes = kGlobalBytesPerPoint * double(points.points.size());
   double tile_size = common.tile_size;
