@@ -54,9 +54,15 @@ struct PointIndex::Tree {
   static constexpr std::uint32_t kLeafSize = 32;
   struct Node {
     Box3 box;
+    // The slab lo <= n·x <= hi (n a unit vector) that holds the node's points, n across the
+    // points' least spread: on a surface sample, a thin slab along the surface where the box
+    // is a cube around it (none, lo = -inf, above kSlabPoints points).
+    std::array<double, 3> n;
+    double lo, hi;
     std::uint32_t begin, end;  // range in entries
     std::uint32_t right;       // index of the right child; 0 for a leaf
   };
+  static constexpr std::uint32_t kSlabPoints = 4096;
   struct Entry {
     Point3 p;
     VertexId id;
@@ -78,7 +84,9 @@ struct PointIndex::Tree {
   }
 
   void build(std::uint32_t at, std::uint32_t b, std::uint32_t e) {
-    nodes[at] = {bounding_box_of(b, e), b, e, 0};
+    const double inf = std::numeric_limits<double>::infinity();
+    nodes[at] = {bounding_box_of(b, e), {0, 0, 0}, -inf, inf, b, e, 0};
+    if (e - b <= kSlabPoints) set_slab(nodes[at]);
     if (e - b <= kLeafSize) return;
     const Box3& box = nodes[at].box;
     int axis = 0;
@@ -111,6 +119,59 @@ struct PointIndex::Tree {
     return box;
   }
 
+  // The node's slab across the direction of its points' least variance (the eigenvector of the
+  // covariance's least eigenvalue, in closed form). Any unit n would be correct: lo and hi are
+  // the points' own least and largest n·x, widened by far more than their rounding error.
+  void set_slab(Node& node) const {
+    const std::uint32_t b = node.begin, e = node.end;
+    double m[3] = {0, 0, 0};
+    for (std::uint32_t i = b; i < e; ++i) m[0] += entries[i].p.x, m[1] += entries[i].p.y, m[2] += entries[i].p.z;
+    for (double& x : m) x /= double(e - b);
+    double c00 = 0, c11 = 0, c22 = 0, c01 = 0, c12 = 0, c02 = 0;
+    for (std::uint32_t i = b; i < e; ++i) {
+      const double x = entries[i].p.x - m[0], y = entries[i].p.y - m[1], z = entries[i].p.z - m[2];
+      c00 += x * x, c11 += y * y, c22 += z * z, c01 += x * y, c12 += y * z, c02 += x * z;
+    }
+    const double off = c01 * c01 + c12 * c12 + c02 * c02, q = (c00 + c11 + c22) / 3;
+    const double p2 = (c00 - q) * (c00 - q) + (c11 - q) * (c11 - q) + (c22 - q) * (c22 - q) + 2 * off;
+    const double p = std::sqrt(p2 / 6);
+    if (!(p > 0)) return;  // one point, or no direction of least spread: no slab
+    const double b00 = (c00 - q) / p, b11 = (c11 - q) / p, b22 = (c22 - q) / p, b01 = c01 / p, b12 = c12 / p,
+                 b02 = c02 / p;
+    const double det = b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
+    const double phi = std::acos(std::clamp(det / 2, -1.0, 1.0)) / 3;
+    const double least = q + 2 * p * std::cos(phi + 2.0943951023931957);  // + 2π/3
+    const std::array<double, 3> r0{c00 - least, c01, c02}, r1{c01, c11 - least, c12}, r2{c02, c12, c22 - least};
+    auto cross = [](const std::array<double, 3>& u, const std::array<double, 3>& v) {
+      return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    };
+    auto norm2 = [](const std::array<double, 3>& v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; };
+    std::array<double, 3> n = cross(r0, r1);
+    for (const auto& v : {cross(r0, r2), cross(r1, r2)})
+      if (norm2(v) > norm2(n)) n = v;
+    const double len = std::sqrt(norm2(n));
+    if (!(len > 0) || !std::isfinite(len)) return;
+    for (double& x : n) x /= len;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, extent = 0;
+    for (std::uint32_t i = b; i < e; ++i) {
+      const Point3& x = entries[i].p;
+      const double t = n[0] * x.x + n[1] * x.y + n[2] * x.z;
+      lo = std::min(lo, t), hi = std::max(hi, t);
+      extent = std::max({extent, std::fabs(x.x), std::fabs(x.y), std::fabs(x.z)});
+    }
+    const double margin = 1e-12 * extent + 1e-300;  // rounding of n·x is below 1e-15 × extent
+    node.n = n, node.lo = lo - margin, node.hi = hi + margin;
+  }
+
+  // A lower bound of the squared distance from c to the node's points: to its box, and to its
+  // slab, less the rounding of n·c (c_max: c's largest coordinate magnitude) and n's length.
+  static double lower_bound2(const Node& node, const std::array<double, 3>& c, double c_max) {
+    const double box = PointIndex::box_distance2(node.box, c);
+    const double t = node.n[0] * c[0] + node.n[1] * c[1] + node.n[2] * c[2];
+    const double gap = (std::max(node.lo - t, t - node.hi) - 1e-12 * c_max) * (1 - 1e-12);
+    return gap > 0 ? std::max(box, gap * gap) : box;
+  }
+
   static double distance2(const Point3& p, const std::array<double, 3>& c) {
     const double dx = p.x - c[0], dy = p.y - c[1], dz = p.z - c[2];
     return dx * dx + dy * dy + dz * dz;
@@ -132,7 +193,7 @@ struct PointIndex::Tree {
 
   // The k nearest among the points within r2 that accept takes (asked only of points that could
   // still enter the k best).
-  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double r2, Best& best,
+  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Best& best,
                         bool (*accept)(void*, VertexId), void* f, const Box3* skip) const {
     const Node& node = nodes[at];
     if (skip && skip->contains(node.box)) return;
@@ -145,11 +206,11 @@ struct PointIndex::Tree {
       return;
     }
     const std::uint32_t a = at + 1, b = node.right;
-    const double da = box_distance2(nodes[a].box, c), db = box_distance2(nodes[b].box, c);
+    const double da = lower_bound2(nodes[a], c, c_max), db = lower_bound2(nodes[b], c, c_max);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, r2, best, accept, f, skip);
-    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, r2, best, accept, f, skip);
+    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip);
+    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip);
   }
 
   // Whether a node with this bound is entered now: unless the bound leaves it out, so a NaN (a
@@ -201,7 +262,8 @@ std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, do
                                                 const Box3* skip) const {
   if (k == 0 || tree_->nodes.empty()) return 0;
   Tree::Best best{k, 0, ids, d2};
-  if (box_distance2(tree_->nodes[0].box, c) <= r2) tree_->nearest_accepted(0, c, r2, best, accept, f, skip);
+  const double c_max = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])});
+  if (Tree::lower_bound2(tree_->nodes[0], c, c_max) <= r2) tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
   return best.size;
 }
 

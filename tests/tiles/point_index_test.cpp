@@ -230,6 +230,39 @@ TEST(PointIndex, SearchEntersABoxWhoseBoundOrLimitIsNaN) {
   }
 }
 
+TEST(PointIndex, NearestAcceptedFindsPointsJustInsideBallsTangentToASampledSurface) {
+  // The tree bounds a node by its box and by the slab across its points' least spread; balls
+  // nearly tangent to a sampled sphere (inside and outside it, far from the origin) are where
+  // the slab prunes, and where a wrong bound would lose the points just inside.
+  std::mt19937_64 rng(43);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Vec o{1e6, -2e6, 3e5};
+  std::vector<Point3> p;
+  for (int i = 0; i < 50000; ++i) {
+    const Vec d{g(rng), g(rng), g(rng)};
+    const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    p.push_back({o[0] + d[0] / l, o[1] + d[1] / l, o[2] + d[2] / l});
+  }
+  const PointIndex index(p);
+  for (int q = 0; q < 400; ++q) {
+    Vec d{g(rng), g(rng), g(rng)};
+    const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double r = 0.05 + 0.5 * u(rng);
+    const bool inside = q % 2 == 0;
+    // Centre at distance 1 ∓ r from the sphere's centre, moved by up to 2·10^-4 so that the
+    // ball pokes through the surface a little (or stays just short of it).
+    const double at = (inside ? 1 - r : 1 + r) + (u(rng) - 0.5) * 4e-4;
+    const Vec c{o[0] + d[0] / l * at, o[1] + d[1] / l * at, o[2] + d[2] / l * at};
+    for (std::size_t k : {1, 8}) {
+      std::vector<VertexId> ids(k);
+      std::vector<double> dist(k);
+      ids.resize(index.nearest_accepted(c, r * r, k, ids.data(), dist.data(), [](VertexId) { return true; }));
+      EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) { return d2(x, c) <= r * r; })) << "query " << q;
+    }
+  }
+}
+
 TEST(PointIndex, TheTreeDoesNotDependOnTheThreadsThatBuiltIt) {
   // Large enough for the parallel build: the same answers, in the same order, from one thread.
   const std::vector<Point3> p = cloud(200000, 31);
