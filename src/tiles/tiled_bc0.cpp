@@ -162,7 +162,7 @@ bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  // The k-d tree over all points serves the triangulations only (about 40 bytes a point).
+  // The k-d tree over all points serves the triangulations only (about 41 bytes a point).
   std::optional<PointIndex> index(std::in_place, points);
   r.grid = make_tile_grid(index->box(), options.tile_size);
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles

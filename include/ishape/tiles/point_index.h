@@ -34,7 +34,7 @@ Box3 bounding_box(std::span<const Point3> points);
 // A k-d tree over the points whose nodes keep the tight box of their points: what the tiles'
 // halo certification asks, "which points lie in this box, which may lie in this ball, which are
 // nearest, which is the best beyond this plane?", answered conservatively without scanning every
-// point. It keeps its own copy of the points in its leaves' order (about 40 bytes a point).
+// point. It keeps its own copy of the points in its leaves' order (about 41 bytes a point).
 class PointIndex {
  public:
   explicit PointIndex(std::span<const Point3> points);
