@@ -103,7 +103,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
       if (done != total && now - last < std::chrono::seconds(1)) return;
       last = now;
       const double s = std::chrono::duration<double>(now - begin).count();
-      std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s, %.0f MB in use\n", done, total,
+      std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s triangulated, %.0f MB in use\n", done, total,
                    double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
     };
   if (show_progress(common))

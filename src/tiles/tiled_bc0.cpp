@@ -259,7 +259,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       }
       if (options.progress) {
         const std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(++tiles_done, tiles.size(), points_done += t.owned.size());
+        options.progress(++tiles_done, tiles.size(), points_done += done ? 0 : t.owned.size());
       }
     }
   });

@@ -135,7 +135,17 @@ TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
   std::vector<std::string> notices;
   o.resume = true;
   o.notice = [&](const std::string& line) { notices.push_back(line); };
+  std::size_t calls = 0, triangulated = 0;
+  o.progress = [&](std::size_t done, std::size_t total, std::size_t points_triangulated) {
+    EXPECT_EQ(done, ++calls);
+    EXPECT_EQ(total, ref.tiles);
+    triangulated = points_triangulated;
+  };
   const TiledBc0 resumed = tiled_local_bc0(points, o);
+  EXPECT_EQ(calls, ref.tiles);
+  // The progress counts the points of the three tiles triangulated again, not the resumed ones.
+  EXPECT_GT(triangulated, 0u);
+  EXPECT_LT(triangulated, points.size() / 3);
   EXPECT_EQ(resumed.triangles, ref.triangles);
   EXPECT_EQ(resumed.cells, ref.cells);
   EXPECT_EQ(resumed.recomputed, 2u);

@@ -20,8 +20,10 @@ struct TilingOptions {
   double initial_halo = -1;   // < 0: from the owned points' spacing (estimate_halo)
   bool keep_cells = true;     // deliver the owned cells (for the global stages)
   bool classify = false;      // classify BC0 tile by tile (TiledBc0::classes): no stitching needed
-  // Called after each tile's triangulation (from worker threads, one call at a time).
-  std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_done)> progress;
+  // Called after each tile's triangulation or resumption (from worker threads, one call at a
+  // time); points_triangulated counts the owned points of the tiles triangulated in this run,
+  // not of those resumed from the store, so that a rate from it is the triangulations' own.
+  std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_triangulated)> progress;
   // The tile store (tile_store.h), or none: then every tile stays in memory. With a store, each
   // tile's triangulation and candidates are written as soon as they are computed, and the
   // triangulation stays in memory only while the kept ones total at most `keep_bytes`; the
