@@ -27,6 +27,8 @@ if(ISHAPE_BUILD_BENCH)
   add_executable(ishape_check_certification check_certification.cpp)
   target_link_libraries(ishape_check_certification PRIVATE ishape_tiles ishape_io CGAL::CGAL CGAL::TBB_support CLI11::CLI11)
   target_precompile_headers(ishape_check_certification REUSE_FROM ishape_delaunay)
+  add_executable(ishape_probe_tiles probe_tiles.cpp)
+  target_link_libraries(ishape_probe_tiles PRIVATE ishape_tiles ishape_io CLI11::CLI11)
 endif()
 
 if(ISHAPE_BUILD_BENCH)

@@ -1,0 +1,89 @@
+// ishape_probe_tiles: certify chosen tiles of a tiled run alone, to measure one tile's work.
+//
+//   ishape_probe_tiles IN --tile-size S [--tile G]... [--largest K] [--threads T]
+//
+// Reads IN (canonical points, as `ishape bc0` does), lays the same tile grid, and builds the
+// certified triangulation (tile_delaunay.h) of each tile named by `--tile G` (grid ids, as
+// `--progress` and the tile store name them) and of the K tiles with the most points. Prints one
+// line a tile: owned and held points, halo rounds, the first halo width, needed seconds. No global
+// triangulation is built, so a tile of a 2·10^7-point run is probed in seconds; tiles run one at a
+// time (each on up to T threads for the k-d tree), so the seconds of one tile are its own.
+// Session 14 used it on the tile that made the 2·10^7 run's memory peak (docs/tiles.md).
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "ishape/io/read_points.h"
+#include "ishape/tiles/tile_delaunay.h"
+#include "ishape/tiles/tiled_bc0.h"
+
+int main(int argc, char** argv) {
+  using namespace ishape;
+  CLI::App app{"ishape_probe_tiles: certify chosen tiles alone and print their work"};
+  std::string input;
+  double tile_size = 0;
+  int threads = 1;
+  std::vector<std::uint32_t> chosen;
+  std::size_t largest = 0;
+  app.add_option("input", input, "3D points (any format ishape reads)")->required();
+  app.add_option("--tile-size", tile_size, "side of the tile grid's cubes")->required()->check(CLI::PositiveNumber);
+  app.add_option("--tile", chosen, "a tile's grid id (repeatable)");
+  app.add_option("--largest", largest, "also the K tiles with the most points");
+  app.add_option("--threads", threads, "threads for the k-d tree's construction")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  if (chosen.empty() && largest == 0) {
+    std::fprintf(stderr, "ishape_probe_tiles: name tiles with --tile G or --largest K\n");
+    return 2;
+  }
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+
+  PointSet set;
+  try {
+    set = read_points(input);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ishape_probe_tiles: %s: %s\n", input.c_str(), e.what());
+    return 2;
+  }
+  if (set.dim != 3) {
+    std::fprintf(stderr, "ishape_probe_tiles: %s: not a 3D point set\n", input.c_str());
+    return 2;
+  }
+  const std::span<const Point3> points = set.points;
+  const PointIndex index(points);
+  const TileGrid grid = make_tile_grid(index.box(), tile_size);
+  std::vector<std::vector<VertexId>> owned(grid.size());
+  for (VertexId v = 0; v < VertexId(points.size()); ++v) owned[grid.tile_of(points[v])].push_back(v);
+  for (std::uint32_t g : chosen)
+    if (g >= grid.size() || owned[g].empty()) {
+      std::fprintf(stderr, "ishape_probe_tiles: tile %u is %s\n", g, g >= grid.size() ? "not in the grid" : "empty");
+      return 2;
+    }
+  if (largest > 0) {
+    std::vector<std::uint32_t> by_size;
+    for (std::uint32_t g = 0; g < grid.size(); ++g)
+      if (!owned[g].empty()) by_size.push_back(g);
+    std::stable_sort(by_size.begin(), by_size.end(), [&](auto a, auto b) { return owned[a].size() > owned[b].size(); });
+    by_size.resize(std::min(largest, by_size.size()));
+    chosen.insert(chosen.end(), by_size.begin(), by_size.end());
+  }
+  std::fprintf(stderr, "%s: %zu points, grid %d x %d x %d of side %g\n", input.c_str(), points.size(), grid.dims[0],
+               grid.dims[1], grid.dims[2], grid.side);
+  std::printf("tile\towned\theld\theld_per_owned\trounds\tinitial_halo\tseconds\n");
+  double total = 0;
+  for (std::uint32_t g : chosen) {
+    const auto start = std::chrono::steady_clock::now();
+    const TileDelaunay td = certified_tile_delaunay(points, index, grid.tile_box(g), owned[g]);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    total += seconds;
+    std::printf("%u\t%zu\t%zu\t%.2f\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
+                double(td.global.size()) / double(owned[g].size()), td.rounds, td.initial_halo, seconds);
+    std::fflush(stdout);
+  }
+  std::fprintf(stderr, "%zu tiles, %.2f s\n", chosen.size(), total);
+  return 0;
+}
