@@ -120,20 +120,19 @@ double estimate_halo(std::span<const Point3> points, const PointIndex& index, st
 }
 
 TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets, const Box3& tile,
-                                     std::span<const VertexId> owned, double initial_halo) {
+                                     std::span<const VertexId> owned, double initial_halo,
+                                     const HaloRounds& fallback) {
   TileDelaunay out;
   const Box3& global = buckets.box();
   const double scale = global.diagonal();
   double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, buckets, owned);
   out.initial_halo = h;
   // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may give
-  // up a point at a time: after kPatientRounds each open cell fetches up to 16 violators, after
-  // kImpatientRounds twice as many each round (only violators, nearest first), and only after
-  // kLastRounds does the halo box double each round, which ends any tile within log rounds.
-  // Doubling the box from round 48 (sessions 8-13) took in 365 534 points for a tile of 1 751
-  // on a planar part of a 2·10^7-point sample, whose nearly flat cells' spheres hold half the
-  // plane; doubling the fetch took 6 588 (docs/tiles.md, session 14).
-  constexpr int kPatientRounds = 16, kImpatientRounds = 48, kLastRounds = 96;
+  // up a point at a time, hence the fallbacks of HaloRounds. The halo box doubles last, because
+  // from round 48 (sessions 8-13) it took in 365 534 points for a tile of 1 751 on a planar part
+  // of a 2·10^7-point sample, whose nearly flat cells' spheres hold half the plane; doubling the
+  // fetch instead took 6 588 (docs/tiles.md, session 14). The box's doubling ends any tile
+  // within log rounds.
   std::size_t per_cell = 1;
   // Per global id. A pending point was fetched this round and is inserted at the next: a cell
   // whose sphere holds one is not final, but needs no other point, since that insertion
@@ -347,9 +346,9 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
     for (VertexId v : missing) mark[v] = kHalo;
-    if (out.rounds >= kPatientRounds) per_cell = std::max<std::size_t>(per_cell, 16);
-    if (out.rounds >= kImpatientRounds) per_cell = std::min<std::size_t>(2 * per_cell, points.size());
-    if (out.rounds >= kLastRounds) widen_halo(2 * h);
+    if (out.rounds >= fallback.patient) per_cell = std::max<std::size_t>(per_cell, 16);
+    if (out.rounds >= fallback.impatient) per_cell = std::min<std::size_t>(2 * per_cell, points.size());
+    if (out.rounds >= fallback.last) widen_halo(2 * h);
   }
   std::sort(local.begin(), local.end());
   std::vector<Point3> p(local.size());

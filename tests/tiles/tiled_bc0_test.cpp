@@ -72,6 +72,25 @@ void expect_tiles_exact(std::span<const Point3> points, const std::string& what,
 }
 
 std::vector<Point3> canonical(std::vector<Point3> raw) { return canonicalize(std::move(raw), 3).points; }
+
+// Every cell around an owned point of `td` is a cell of the global triangulation, and the reverse.
+void expect_owned_stars_global(std::span<const Point3> points, std::span<const VertexId> owned, const TileDelaunay& td) {
+  const FlatDt3 global = delaunay_3d(points);
+  std::vector<std::array<VertexId, 4>> want, got;
+  for (VertexId v : owned)
+    for (CellId c : global.cells_around(v)) want.push_back(global.cell_v[c]);
+  for (VertexId q = 0; q < td.global.size(); ++q)
+    if (td.owned[q])
+      for (CellId c : td.dt.cells_around(q)) {
+        std::array<VertexId, 4> g;
+        for (int k = 0; k < 4; ++k)
+          g[k] = td.dt.cell_v[c][k] == td.dt.infinite_vertex() ? VertexId(points.size()) : td.global[td.dt.cell_v[c][k]];
+        got.push_back(g);
+      }
+  std::sort(want.begin(), want.end()), want.erase(std::unique(want.begin(), want.end()), want.end());
+  std::sort(got.begin(), got.end()), got.erase(std::unique(got.begin(), got.end()), got.end());
+  EXPECT_EQ(got, want);
+}
 }  // namespace
 
 TEST(TiledBc0, RandomCubeAndSheetEqualOneTile) {
@@ -167,22 +186,34 @@ TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
   const TileDelaunay td = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
   EXPECT_GE(td.rounds, 2);
   EXPECT_GT(td.global.size(), owned.size());
-  // Every cell around an owned point is a global cell.
-  const FlatDt3 global = delaunay_3d(points);
-  std::vector<std::array<VertexId, 4>> want, got;
-  for (VertexId v : owned)
-    for (CellId c : global.cells_around(v)) want.push_back(global.cell_v[c]);
-  for (VertexId q = 0; q < td.global.size(); ++q)
-    if (td.owned[q])
-      for (CellId c : td.dt.cells_around(q)) {
-        std::array<VertexId, 4> g;
-        for (int k = 0; k < 4; ++k)
-          g[k] = td.dt.cell_v[c][k] == td.dt.infinite_vertex() ? VertexId(points.size()) : td.global[td.dt.cell_v[c][k]];
-        got.push_back(g);
-      }
-  std::sort(want.begin(), want.end()), want.erase(std::unique(want.begin(), want.end()), want.end());
-  std::sort(got.begin(), got.end()), got.erase(std::unique(got.begin(), got.end()), got.end());
-  EXPECT_EQ(got, want);
+  expect_owned_stars_global(points, owned, td);
+}
+
+TEST(TileDelaunay, EachFallbackForSlowTilesKeepsTheCertificateAndDoublingTheFetchHoldsLessThanTheBox) {
+  // A tilted plane of points (rounded, so nearly coplanar: nearly flat cells with huge spheres)
+  // in a cloud. With the fallbacks of HaloRounds from the first rounds on, the owned stars are
+  // still the global ones, and doubling the fetch per cell holds fewer points than doubling the
+  // halo box (on a 2·10^7-point sample the box took in 365 534 points for a tile of 1 751).
+  std::uint64_t seed = 11;
+  std::vector<Point3> raw;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = synth::uniform01(seed), y = synth::uniform01(seed);
+    raw.push_back({x, y, 0.3 * x + 0.2 * y + 0.1});
+  }
+  for (int i = 0; i < 20000; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed) * 2 - 1});
+  const std::vector<Point3> points = canonical(raw);
+  const PointIndex buckets(points);
+  const Box3 tile{{0.45, 0.45, -1}, {0.55, 0.55, 1}};
+  std::vector<VertexId> owned;
+  for (VertexId v = 0; v < points.size(); ++v)
+    if (tile.contains(points[v])) owned.push_back(v);
+  const TileDelaunay plain = certified_tile_delaunay(points, buckets, tile, owned);
+  const TileDelaunay fetch = certified_tile_delaunay(points, buckets, tile, owned, -1, {1, 2, 1000});
+  const TileDelaunay box = certified_tile_delaunay(points, buckets, tile, owned, -1, {1, 1000, 2});
+  for (const TileDelaunay* td : {&plain, &fetch, &box}) expect_owned_stars_global(points, owned, *td);
+  EXPECT_GT(fetch.rounds, 2);
+  EXPECT_GT(box.rounds, 2);
+  EXPECT_LT(fetch.global.size(), box.global.size());
 }
 
 TEST(TileDelaunay, EachCallStartsFromCleanMarksAlsoAfterOneThatThrew) {

@@ -35,11 +35,19 @@ struct TileDelaunay {
   double initial_halo = 0;          // the halo width the first round used
 };
 
+// The rounds after which the certification fetches more at once, for parts that give up a point
+// at a time (degenerate ones): from `patient` on each open cell fetches up to 16 violators, from
+// `impatient` on twice as many each round, from `last` on the halo box also doubles each round.
+// The defaults are the product's; tests lower them to reach each fallback on small inputs.
+struct HaloRounds {
+  int patient = 16, impatient = 48, last = 96;
+};
+
 // `owned` ascending global ids inside `tile`; `buckets` index all `points`. `initial_halo` < 0:
 // estimated from the spacing of the owned points (k nearest neighbours, nanoflann).
 TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets,
                                      const Box3& tile, std::span<const VertexId> owned,
-                                     double initial_halo = -1);
+                                     double initial_halo = -1, const HaloRounds& fallback = {});
 
 // Owned-point spacing estimate: twice the 90th percentile of the distance to the 8th nearest
 // owned neighbour over a sample of at most 256 owned points. With fewer than 9 owned points (a
