@@ -1,20 +1,29 @@
 // ishape_probe_tiles: certify chosen tiles of a tiled run alone, to measure one tile's work.
 //
-//   ishape_probe_tiles IN --tile-size S [--tile G]... [--largest K] [--threads T]
+//   ishape_probe_tiles IN --tile-size S [--tile G]... [--largest K] [--every K] [--threads T]
+//                      [--together] [--fallback P,I,L]
 //
 // Reads IN (canonical points, as `ishape bc0` does), lays the same tile grid, and builds the
 // certified triangulation (tile_delaunay.h) of each tile named by `--tile G` (grid ids, as
 // `--progress` and the tile store name them) and of the K tiles with the most points. Prints one
-// line a tile: owned and held points, halo rounds, the first halo width, needed seconds. No global
-// triangulation is built, so a tile of a 2·10^7-point run is probed in seconds; tiles run one at a
-// time (each on up to T threads for the k-d tree), so the seconds of one tile are its own.
+// line a tile: owned and held points, halo rounds, the first halo width, seconds. `--every K`
+// adds every K-th non-empty tile in grid order (a sample of the run's tiles). No global
+// triangulation is built, so a tile of a 2·10^7-point run is probed in seconds. Tiles run one at
+// a time, so the seconds of one tile are its own; with `--together` they run tile-parallel on T
+// threads, as a tiled run does, and the wall time of the whole set is printed: the same set with
+// T = 1 and T = 2 gives the tile phase's speed-up from threads.
+// `--fallback` sets the rounds of HaloRounds (tile_delaunay.h); `--fallback 16,1000,48` is the
+// certification of sessions 8-13 (the halo box doubling from round 48).
 // Session 14 used it on the tile that made the 2·10^7 run's memory peak (docs/tiles.md).
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,16 +39,26 @@ int main(int argc, char** argv) {
   int threads = 1;
   std::vector<std::uint32_t> chosen;
   std::size_t largest = 0;
+  std::vector<int> fallback;
+  std::size_t every = 0;
+  bool together = false;
   app.add_option("input", input, "3D points (any format ishape reads)")->required();
   app.add_option("--tile-size", tile_size, "side of the tile grid's cubes")->required()->check(CLI::PositiveNumber);
   app.add_option("--tile", chosen, "a tile's grid id (repeatable)");
   app.add_option("--largest", largest, "also the K tiles with the most points");
+  app.add_option("--every", every, "also every K-th non-empty tile in grid order")->check(CLI::PositiveNumber);
+  app.add_flag("--together", together, "run the tiles in parallel on --threads threads");
+  app.add_option("--fallback", fallback, "the rounds P,I,L of HaloRounds (default: the product's)")
+      ->delimiter(',')
+      ->expected(3);
   app.add_option("--threads", threads, "threads for the k-d tree's construction")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  if (chosen.empty() && largest == 0) {
-    std::fprintf(stderr, "ishape_probe_tiles: name tiles with --tile G or --largest K\n");
+  if (chosen.empty() && largest == 0 && every == 0) {
+    std::fprintf(stderr, "ishape_probe_tiles: name tiles with --tile G, --largest K or --every K\n");
     return 2;
   }
+  HaloRounds rounds;
+  if (!fallback.empty()) rounds = {fallback[0], fallback[1], fallback[2]};
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
 
   PointSet set;
@@ -63,10 +82,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ishape_probe_tiles: tile %u is %s\n", g, g >= grid.size() ? "not in the grid" : "empty");
       return 2;
     }
+  std::vector<std::uint32_t> nonempty;
+  for (std::uint32_t g = 0; g < grid.size(); ++g)
+    if (!owned[g].empty()) nonempty.push_back(g);
+  if (every > 0)
+    for (std::size_t i = 0; i < nonempty.size(); i += every) chosen.push_back(nonempty[i]);
   if (largest > 0) {
-    std::vector<std::uint32_t> by_size;
-    for (std::uint32_t g = 0; g < grid.size(); ++g)
-      if (!owned[g].empty()) by_size.push_back(g);
+    std::vector<std::uint32_t> by_size = nonempty;
     std::stable_sort(by_size.begin(), by_size.end(), [&](auto a, auto b) { return owned[a].size() > owned[b].size(); });
     by_size.resize(std::min(largest, by_size.size()));
     chosen.insert(chosen.end(), by_size.begin(), by_size.end());
@@ -74,16 +96,28 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "%s: %zu points, grid %d x %d x %d of side %g\n", input.c_str(), points.size(), grid.dims[0],
                grid.dims[1], grid.dims[2], grid.side);
   std::printf("tile\towned\theld\theld_per_owned\trounds\tinitial_halo\tseconds\n");
-  double total = 0;
-  for (std::uint32_t g : chosen) {
+  std::mutex print;
+  double total = 0;  // the tiles' own seconds
+  std::size_t owned_total = 0;
+  auto probe = [&](std::uint32_t g) {
     const auto start = std::chrono::steady_clock::now();
-    const TileDelaunay td = certified_tile_delaunay(points, index, grid.tile_box(g), owned[g]);
+    const TileDelaunay td = certified_tile_delaunay(points, index, grid.tile_box(g), owned[g], -1, rounds);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    total += seconds;
+    const std::lock_guard<std::mutex> lock(print);
+    total += seconds, owned_total += owned[g].size();
     std::printf("%u\t%zu\t%zu\t%.2f\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
                 double(td.global.size()) / double(owned[g].size()), td.rounds, td.initial_halo, seconds);
     std::fflush(stdout);
-  }
-  std::fprintf(stderr, "%zu tiles, %.2f s\n", chosen.size(), total);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  if (together)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chosen.size(), 1), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) probe(chosen[i]);
+    });
+  else
+    for (std::uint32_t g : chosen) probe(g);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "%zu tiles, %zu owned points, %.2f s of tiles, %.2f s wall on %d threads%s: %.0f owned points/s\n",
+               chosen.size(), owned_total, total, wall, threads, together ? " (together)" : "", double(owned_total) / wall);
   return 0;
 }

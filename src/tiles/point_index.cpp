@@ -230,7 +230,8 @@ struct PointIndex::Tree {
       return false;
     }
     std::uint32_t first = at + 1, second = node.right;
-    double b_first = s.bound(nodes[first].box), b_second = s.bound(nodes[second].box);
+    auto bound = [&](const Node& n) { return s.bound(n.box, n.n, n.lo, n.hi); };
+    double b_first = bound(nodes[first]), b_second = bound(nodes[second]);
     if (b_second < b_first) std::swap(first, second), std::swap(b_first, b_second);
     if (enter(b_first, s) && search(first, s, skip)) return true;  // the limit may fall meanwhile
     return enter(b_second, s) && search(second, s, skip);
@@ -269,7 +270,8 @@ std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, do
 
 void PointIndex::search(Search& s, const Box3* skip) const {
   if (tree_->nodes.empty()) return;
-  if (Tree::enter(s.bound(tree_->nodes[0].box), s)) tree_->search(0, s, skip);
+  const Tree::Node& root = tree_->nodes[0];
+  if (Tree::enter(s.bound(root.box, root.n, root.lo, root.hi), s)) tree_->search(0, s, skip);
 }
 
 std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,

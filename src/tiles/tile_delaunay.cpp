@@ -134,6 +134,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // fetch instead took 6 588 (docs/tiles.md, session 14). The box's doubling ends any tile
   // within log rounds.
   std::size_t per_cell = 1;
+  constexpr std::size_t kPendingTested = 64;
   // Per global id. A pending point was fetched this round and is inserted at the next: a cell
   // whose sphere holds one is not final, but needs no other point, since that insertion
   // destroys it (or, for a point on the sphere, it is tested again).
@@ -180,6 +181,19 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         if (inside_halo(b, global, halo)) return true;
       }
       auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
+      // A point fetched this round in or on the sphere: its insertion destroys the cell (or tests
+      // it again), so no search is needed. Only the latest kPendingTested are tried: the cells
+      // before this one in the round are mostly its neighbours, which share its violators.
+      // (Sessions 13-14: on a tile of a 2·10^7-point sample whose nearly flat cells all had
+      // violators, 22.9 s → 7.3 s.)
+        for (std::size_t i = missing.size() > kPendingTested ? missing.size() - kPendingTested : 0; i < missing.size(); ++i) {
+          const Point3& x = points[missing[i]];
+          if (b.radius <= scale) {  // the exact test only for points that may be inside
+            const double dx = x.x - b.center[0], dy = x.y - b.center[1], dz = x.z - b.center[2];
+            if (dx * dx + dy * dy + dz * dz > b.radius * b.radius * (1 + 1e-9)) continue;
+          }
+          if (violates(missing[i])) return false;
+        }
       // Violators nearest first: one is fetched (per_cell after the patient rounds), none when
       // a pending one comes first.
       bool violated = false;
@@ -225,8 +239,9 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                                                               std::fabs(a.z)});
       // From Σ|d_k||w_k|, Σ|d_k| and |d|² for d = x − a: ten times the products' rounding bound.
       auto tolerance = [&](double dw, double d1, double d2) { return 2e-14 * dw + 4 * w_error * d1 + 1e-14 * d2; };
+      const double a1 = std::fabs(a.x) + std::fabs(a.y) + std::fabs(a.z);
       buckets.search(
-          [&](const Box3& box) {
+          [&](const Box3& box, const Vec& sn, double slo, double shi) {
             const double near = PointIndex::box_distance2(box, av);
             if (!bounded) return near;
             double dw = 0, d1 = 0, d2 = 0;
@@ -234,7 +249,25 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
               const double dk = std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k]));
               dw += dk * aw[k], d1 += dk, d2 += dk * dk;
             }
-            const double lower = near - 2 * PointIndex::max_plane_value(box, av, w);
+            // The largest (x − a)·w over the box, or over its slab where that is less: with
+            // w = (w·n) n + w', (w·n) n·(x − a) is bounded by the slab and (x − a)·w' by the
+            // box. On a planar part the sphere's centre lies nearly along the plane's normal, so
+            // the slab bounds nearly all of it: without it, each flat cell whose sphere was
+            // empty tested every point of the plane beyond the halo (docs/tiles.md, session 14).
+            double reach = PointIndex::max_plane_value(box, av, w), slack = 0;
+            if (slo > -inf && shi < inf) {
+              const double wn = w[0] * sn[0] + w[1] * sn[1] + w[2] * sn[2];
+              const double na = sn[0] * a.x + sn[1] * a.y + sn[2] * a.z;
+              const Vec wp{w[0] - wn * sn[0], w[1] - wn * sn[1], w[2] - wn * sn[2]};
+              const double slab_reach = (wn >= 0 ? wn * (shi - na) : wn * (slo - na)) + PointIndex::max_plane_value(box, av, wp);
+              // Ten times the rounding of n·a, of w' and of the products.
+              double e = 1e-14 * std::fabs(wn) * (a1 + std::max(std::fabs(slo), std::fabs(shi)));
+              for (int k = 0; k < 3; ++k)
+                e += 1e-14 * std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k])) *
+                     (aw[k] + std::fabs(wn * sn[k]));
+              if (slab_reach + e < reach) reach = slab_reach, slack = e;
+            }
+            const double lower = near - 2 * (reach + slack);
             return lower > tolerance(dw, d1, d2) ? inf : near;
           },
           [&] { return inf; },

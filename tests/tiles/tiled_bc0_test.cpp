@@ -216,6 +216,29 @@ TEST(TileDelaunay, EachFallbackForSlowTilesKeepsTheCertificateAndDoublingTheFetc
   EXPECT_LT(fetch.global.size(), box.global.size());
 }
 
+TEST(TileDelaunay, FlatCellsOnAPlaneWithNothingBeyondItAreCertifiedExactly) {
+  // Rounded points on a tilted plane, a few far above it and none below: the nearly flat cells
+  // on the plane have huge spheres that bulge below it, so they are final with empty spheres,
+  // proved by the slab bound of the search (without it every point of the plane beyond the halo
+  // was tested for each). Tiles on the plane, in its middle and at its edge.
+  std::uint64_t seed = 13;
+  std::vector<Point3> raw;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = synth::uniform01(seed), y = synth::uniform01(seed);
+    raw.push_back({x, y, 0.3 * x + 0.2 * y + 0.1});
+  }
+  for (int i = 0; i < 8; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), 1.5});
+  const std::vector<Point3> points = canonical(raw);
+  const PointIndex buckets(points);
+  for (const Box3& tile : {Box3{{0.45, 0.45, -1}, {0.55, 0.55, 2}}, Box3{{0.0, 0.3, -1}, {0.1, 0.4, 2}}}) {
+    std::vector<VertexId> owned;
+    for (VertexId v = 0; v < points.size(); ++v)
+      if (tile.contains(points[v])) owned.push_back(v);
+    ASSERT_GT(owned.size(), 100u);
+    expect_owned_stars_global(points, owned, certified_tile_delaunay(points, buckets, tile, owned));
+  }
+}
+
 TEST(TileDelaunay, EachCallStartsFromCleanMarksAlsoAfterOneThatThrew) {
   // The per-point marks are kept by the thread between tiles: a call after another point set,
   // and after a call that threw half way (a coplanar set), must give the same tile.

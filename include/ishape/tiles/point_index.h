@@ -69,8 +69,16 @@ class PointIndex {
   // visit(id, point) is called for the points of entered leaves outside `skip`, and returning true
   // ends the search. bound must not exceed the value of any point in the box that may count, and
   // +∞ leaves the box out. While limit() is +∞ nothing but such boxes is left out.
+  //
+  // A node of at most a few thousand points also has a slab lo <= n·x <= hi holding them (n a
+  // unit vector across their least spread; no slab: lo = −∞, hi = +∞); bound(box, n, lo, hi) is
+  // asked with it, and by default ignores it. A Bound callable with (box, n, lo, hi) gets it.
   struct Search {
     virtual double bound(const Box3& box) const = 0;
+    virtual double bound(const Box3& box, const std::array<double, 3>& n, double lo, double hi) const {
+      (void)n, (void)lo, (void)hi;
+      return bound(box);
+    }
     virtual double limit() const = 0;
     virtual bool visit(VertexId id, const Point3& p) = 0;
 
@@ -85,7 +93,19 @@ class PointIndex {
       Limit& l;
       Visit& v;
       Of(Bound& b, Limit& l, Visit& v) : b(b), l(l), v(v) {}
-      double bound(const Box3& box) const override { return b(box); }
+      double bound(const Box3& box) const override {
+        if constexpr (std::is_invocable_v<Bound&, const Box3&>)
+          return b(box);
+        else
+          return b(box, std::array<double, 3>{0, 0, 0}, -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::infinity());
+      }
+      double bound(const Box3& box, const std::array<double, 3>& n, double lo, double hi) const override {
+        if constexpr (std::is_invocable_v<Bound&, const Box3&, const std::array<double, 3>&, double, double>)
+          return b(box, n, lo, hi);
+        else
+          return b(box);
+      }
       double limit() const override { return l(); }
       bool visit(VertexId id, const Point3& p) override { return v(id, p); }
     } s(bound, limit, visit);
