@@ -73,6 +73,25 @@ void expect_tiles_exact(std::span<const Point3> points, const std::string& what,
 
 std::vector<Point3> canonical(std::vector<Point3> raw) { return canonicalize(std::move(raw), 3).points; }
 
+// `n` points on the plane z = 0.3x + 0.2y + 0.1 over the unit square, rounded: nearly coplanar,
+// so the Delaunay cells on it are nearly flat, with huge spheres.
+std::vector<Point3> tilted_plane(std::uint64_t& seed, int n) {
+  std::vector<Point3> raw;
+  for (int i = 0; i < n; ++i) {
+    const double x = synth::uniform01(seed), y = synth::uniform01(seed);
+    raw.push_back({x, y, 0.3 * x + 0.2 * y + 0.1});
+  }
+  return raw;
+}
+
+// The ids of the points inside `box` (closed), ascending.
+std::vector<VertexId> points_in(std::span<const Point3> points, const Box3& box) {
+  std::vector<VertexId> ids;
+  for (VertexId v = 0; v < points.size(); ++v)
+    if (box.contains(points[v])) ids.push_back(v);
+  return ids;
+}
+
 // Every cell around an owned point of `td` is a cell of the global triangulation, and the reverse.
 void expect_owned_stars_global(std::span<const Point3> points, std::span<const VertexId> owned, const TileDelaunay& td) {
   const FlatDt3 global = delaunay_3d(points);
@@ -179,10 +198,8 @@ TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
   for (int i = 0; i < 2000; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
   const std::vector<Point3> points = canonical(raw);
   const PointIndex buckets(points);
-  Box3 tile{{0.4, 0.4, 0.4}, {0.6, 0.6, 0.6}};
-  std::vector<VertexId> owned;
-  for (VertexId v = 0; v < points.size(); ++v)
-    if (tile.contains(points[v])) owned.push_back(v);
+  const Box3 tile{{0.4, 0.4, 0.4}, {0.6, 0.6, 0.6}};
+  const std::vector<VertexId> owned = points_in(points, tile);
   const TileDelaunay td = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
   EXPECT_GE(td.rounds, 2);
   EXPECT_GT(td.global.size(), owned.size());
@@ -195,18 +212,12 @@ TEST(TileDelaunay, EachFallbackForSlowTilesKeepsTheCertificateAndDoublingTheFetc
   // still the global ones, and doubling the fetch per cell holds fewer points than doubling the
   // halo box (on a 2·10^7-point sample the box took in 365 534 points for a tile of 1 751).
   std::uint64_t seed = 11;
-  std::vector<Point3> raw;
-  for (int i = 0; i < 20000; ++i) {
-    const double x = synth::uniform01(seed), y = synth::uniform01(seed);
-    raw.push_back({x, y, 0.3 * x + 0.2 * y + 0.1});
-  }
+  std::vector<Point3> raw = tilted_plane(seed, 20000);
   for (int i = 0; i < 20000; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed) * 2 - 1});
   const std::vector<Point3> points = canonical(raw);
   const PointIndex buckets(points);
   const Box3 tile{{0.45, 0.45, -1}, {0.55, 0.55, 1}};
-  std::vector<VertexId> owned;
-  for (VertexId v = 0; v < points.size(); ++v)
-    if (tile.contains(points[v])) owned.push_back(v);
+  const std::vector<VertexId> owned = points_in(points, tile);
   const TileDelaunay plain = certified_tile_delaunay(points, buckets, tile, owned);
   const TileDelaunay fetch = certified_tile_delaunay(points, buckets, tile, owned, -1, {1, 2, 1000});
   const TileDelaunay box = certified_tile_delaunay(points, buckets, tile, owned, -1, {1, 1000, 2});
@@ -222,18 +233,12 @@ TEST(TileDelaunay, FlatCellsOnAPlaneWithNothingBeyondItAreCertifiedExactly) {
   // proved by the slab bound of the search (without it every point of the plane beyond the halo
   // was tested for each). Tiles on the plane, in its middle and at its edge.
   std::uint64_t seed = 13;
-  std::vector<Point3> raw;
-  for (int i = 0; i < 20000; ++i) {
-    const double x = synth::uniform01(seed), y = synth::uniform01(seed);
-    raw.push_back({x, y, 0.3 * x + 0.2 * y + 0.1});
-  }
+  std::vector<Point3> raw = tilted_plane(seed, 20000);
   for (int i = 0; i < 8; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), 1.5});
   const std::vector<Point3> points = canonical(raw);
   const PointIndex buckets(points);
   for (const Box3& tile : {Box3{{0.45, 0.45, -1}, {0.55, 0.55, 2}}, Box3{{0.0, 0.3, -1}, {0.1, 0.4, 2}}}) {
-    std::vector<VertexId> owned;
-    for (VertexId v = 0; v < points.size(); ++v)
-      if (tile.contains(points[v])) owned.push_back(v);
+    const std::vector<VertexId> owned = points_in(points, tile);
     ASSERT_GT(owned.size(), 100u);
     expect_owned_stars_global(points, owned, certified_tile_delaunay(points, buckets, tile, owned));
   }
@@ -250,16 +255,10 @@ TEST(TileDelaunay, EachCallStartsFromCleanMarksAlsoAfterOneThatThrew) {
   ASSERT_EQ(points.size(), flat.size());  // the same size: the thread's array is reused as is
   const PointIndex buckets(points), flat_buckets(flat);
   const Box3 tile{{0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}};
-  auto owned_in = [](std::span<const Point3> p, const Box3& b) {
-    std::vector<VertexId> owned;
-    for (VertexId v = 0; v < p.size(); ++v)
-      if (b.contains(p[v])) owned.push_back(v);
-    return owned;
-  };
-  const std::vector<VertexId> owned = owned_in(points, tile);
+  const std::vector<VertexId> owned = points_in(points, tile);
   const TileDelaunay first = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
   const Box3 flat_tile{{0.3, 0.3, -1}, {0.7, 0.7, 1}};
-  EXPECT_THROW(certified_tile_delaunay(flat, flat_buckets, flat_tile, owned_in(flat, flat_tile), 0.0), InputError);
+  EXPECT_THROW(certified_tile_delaunay(flat, flat_buckets, flat_tile, points_in(flat, flat_tile), 0.0), InputError);
   const TileDelaunay again = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
   const TileDelaunay third = certified_tile_delaunay(points, buckets, tile, owned, 0.0);
   for (const TileDelaunay* t : {&again, &third}) {
