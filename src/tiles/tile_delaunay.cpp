@@ -184,16 +184,16 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       // A point fetched this round in or on the sphere: its insertion destroys the cell (or tests
       // it again), so no search is needed. Only the latest kPendingTested are tried: the cells
       // before this one in the round are mostly its neighbours, which share its violators.
-      // (Sessions 13-14: on a tile of a 2·10^7-point sample whose nearly flat cells all had
+      // (Session 14: on a tile of a 2·10^7-point sample whose nearly flat cells all had
       // violators, 22.9 s → 7.3 s.)
-        for (std::size_t i = missing.size() > kPendingTested ? missing.size() - kPendingTested : 0; i < missing.size(); ++i) {
-          const Point3& x = points[missing[i]];
-          if (b.radius <= scale) {  // the exact test only for points that may be inside
-            const double dx = x.x - b.center[0], dy = x.y - b.center[1], dz = x.z - b.center[2];
-            if (dx * dx + dy * dy + dz * dz > b.radius * b.radius * (1 + 1e-9)) continue;
-          }
-          if (violates(missing[i])) return false;
+      for (std::size_t i = missing.size() > kPendingTested ? missing.size() - kPendingTested : 0; i < missing.size(); ++i) {
+        const Point3& x = points[missing[i]];
+        if (b.radius <= scale) {  // the exact test only for points that may be inside
+          const double dx = x.x - b.center[0], dy = x.y - b.center[1], dz = x.z - b.center[2];
+          if (dx * dx + dy * dy + dz * dz > b.radius * b.radius * (1 + 1e-9)) continue;
         }
+        if (violates(missing[i])) return false;
+      }
       // Violators nearest first: one is fetched (per_cell after the patient rounds), none when
       // a pending one comes first.
       bool violated = false;
@@ -244,10 +244,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           [&](const Box3& box, const Vec& sn, double slo, double shi) {
             const double near = PointIndex::box_distance2(box, av);
             if (!bounded) return near;
-            double dw = 0, d1 = 0, d2 = 0;
+            double dw = 0, d1 = 0, d2 = 0, dk[3];  // dk: the farthest |x_k − a_k| in the box
             for (int k = 0; k < 3; ++k) {
-              const double dk = std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k]));
-              dw += dk * aw[k], d1 += dk, d2 += dk * dk;
+              dk[k] = std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k]));
+              dw += dk[k] * aw[k], d1 += dk[k], d2 += dk[k] * dk[k];
             }
             // The largest (x − a)·w over the box, or over its slab where that is less: with
             // w = (w·n) n + w', (w·n) n·(x − a) is bounded by the slab and (x − a)·w' by the
@@ -262,9 +262,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
               const double slab_reach = (wn >= 0 ? wn * (shi - na) : wn * (slo - na)) + PointIndex::max_plane_value(box, av, wp);
               // Ten times the rounding of n·a, of w' and of the products.
               double e = 1e-14 * std::fabs(wn) * (a1 + std::max(std::fabs(slo), std::fabs(shi)));
-              for (int k = 0; k < 3; ++k)
-                e += 1e-14 * std::max(std::fabs(box.lo[k] - av[k]), std::fabs(box.hi[k] - av[k])) *
-                     (aw[k] + std::fabs(wn * sn[k]));
+              for (int k = 0; k < 3; ++k) e += 1e-14 * dk[k] * (aw[k] + std::fabs(wn * sn[k]));
               if (slab_reach + e < reach) reach = slab_reach, slack = e;
             }
             const double lower = near - 2 * (reach + slack);
