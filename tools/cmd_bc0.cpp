@@ -69,7 +69,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   if (run.classes) {  // from the tiles: already in triple order
     mesh.faces = std::move(run.bc0_triples);
     r.classes = std::move(*run.classes);
-    mesh.face_values = r.classes.triangle_deflated;
+    mesh.face_values = std::move(r.classes.triangle_deflated);  // only its counts are reported
     spanning = run.spanning;
   } else {
     r = bc0_3d(dt, kind, timer);
@@ -88,7 +88,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   timer.start("write");
   mesh.face_property = "deflated";
   mesh.vertex_property = "umbrellas";
-  mesh.vertex_values = r.classes.umbrellas;
+  mesh.vertex_values = std::move(r.classes.umbrellas);
   write_mesh(o.output, points, mesh);
   timer.stop();
 

@@ -381,8 +381,13 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       t = Tile{};
       continue;
     }
+    // The closure's lists keep their largest capacity when cleared: S alone passed through the
+    // inboxes (12 bytes a triangle, about 180 MB at 2·10^7 points).
     std::vector<bool>().swap(t.in_bc0);
     std::vector<bool>().swap(t.edge_done);
+    std::vector<TriangleId>().swap(t.work);
+    std::vector<Triple>().swap(t.inbox);
+    std::vector<Triple>().swap(t.outbox);
     unload(t);
   }
   if (r.triangles.size() != bc0_size) throw std::logic_error("tiled BC0: the tiles own other triangles than they closed");

@@ -26,22 +26,27 @@ namespace ishape::tiles_internal {
 namespace {
 using Quad = std::array<VertexId, 4>;
 
-// BC0 triangles (sorted triples) grouped by their smallest vertex, for lookups by triple.
+// BC0 triangles (sorted triples) for lookups by triple: the sorted list is cut into the runs of
+// 16 consecutive smallest vertices, and a lookup searches its run (an offset per vertex was 4
+// bytes a point, 80 MB at 2·10^7; a run holds about 37 triangles).
 class Bc0Index {
  public:
-  Bc0Index(const std::vector<Triple>& triangles, std::size_t vertices) : triangles_(triangles), begin_(vertices + 2, 0) {
-    for (const Triple& t : triangles) ++begin_[t[0] + 1];
-    for (std::size_t v = 0; v + 1 < begin_.size(); ++v) begin_[v + 1] += begin_[v];
+  Bc0Index(const std::vector<Triple>& triangles, std::size_t vertices)
+      : triangles_(triangles), begin_((vertices >> kShift) + 2, 0) {
+    for (const Triple& t : triangles) ++begin_[(t[0] >> kShift) + 1];
+    for (std::size_t b = 0; b + 1 < begin_.size(); ++b) begin_[b + 1] += begin_[b];
   }
   // The index of `g` in the sorted list, or kNone.
   std::uint32_t find(const Triple& g) const {
-    if (g[0] + 1 >= begin_.size()) return kNone;
-    for (std::uint32_t k = begin_[g[0]]; k < begin_[g[0] + 1]; ++k)
-      if (triangles_[k] == g) return k;
-    return kNone;
+    const std::size_t b = g[0] >> kShift;
+    if (b + 1 >= begin_.size()) return kNone;
+    const auto first = triangles_.begin() + begin_[b], last = triangles_.begin() + begin_[b + 1];
+    const auto it = std::lower_bound(first, last, g);
+    return it != last && *it == g ? std::uint32_t(it - triangles_.begin()) : kNone;
   }
 
  private:
+  static constexpr int kShift = 4;
   const std::vector<Triple>& triangles_;
   std::vector<std::uint32_t> begin_;
 };
@@ -254,14 +259,17 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   cl.outside_groups.assign(points.size(), 0);
   struct Owned {
     std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
-    std::vector<std::array<VertexId, 2>> deflated_edge_ends;  // global
   };
   std::vector<Owned> owned(nt);
-  // CC: the non-deflated BC0 triangles joined through shared edges, as each tile finds the pairs
-  // (listed until the end, the pairs were about 12 bytes a point; the union's result does not
-  // depend on the order of the unions).
-  CompactSets closed(r.triangles.size());
-  std::mutex closed_mutex;
+  // The components are joined as each tile finds its pairs, under one lock (listed until the
+  // end, the pairs were about 12 bytes a point for CC and 22 for OC, 450 MB at 2·10^7; a union's
+  // result does not depend on the order of the unions):
+  //  * CC: the non-deflated BC0 triangles, through shared edges;
+  //  * OC: deflated triangles, edges and vertices, through shared vertices (`involved` marks the
+  //    vertices of deflated triangles and edges; deflated vertices are added at the end).
+  CompactSets closed(r.triangles.size()), deflated(points.size());
+  std::vector<std::uint8_t> involved(points.size(), 0);
+  std::mutex components_mutex;
   for_each_tile([&](std::size_t i) {
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
@@ -282,11 +290,14 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     const Bc0Classification local = classify_bc0(dt, bc, outside);
     Owned& o = owned[i];
     std::vector<std::array<std::uint32_t, 2>> closed_pairs;  // BC0 indices sharing an owned edge
+    std::vector<std::array<VertexId, 2>> deflated_pairs;     // global ends of owned deflated entities
     std::vector<std::uint32_t> index_of(dt.num_triangles(), kNone);  // local BC position
     for (std::size_t k = 0; k < bc.size(); ++k) {
       index_of[bc[k]] = std::uint32_t(k);
       if (!t.td.owned[dt.tri_v[bc[k]][0]]) continue;
-      cl.triangle_deflated[bc0.find(global_triple(t, bc[k]))] = local.triangle_deflated[k];
+      const Triple g = global_triple(t, bc[k]);
+      cl.triangle_deflated[bc0.find(g)] = local.triangle_deflated[k];
+      if (local.triangle_deflated[k]) deflated_pairs.push_back({g[0], g[1]}), deflated_pairs.push_back({g[0], g[2]});
     }
     for (VertexId v = 0; v < dt.num_vertices(); ++v)
       if (t.td.owned[v]) {
@@ -300,7 +311,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       const auto& ev = dt.edge_v[e];
       if (!t.td.owned[ev[0]]) continue;
       ++o.edges;
-      if (local.edge_deflated[e]) ++o.deflated_edges, o.deflated_edge_ends.push_back({t.td.global[ev[0]], t.td.global[ev[1]]});
+      if (local.edge_deflated[e]) ++o.deflated_edges, deflated_pairs.push_back({t.td.global[ev[0]], t.td.global[ev[1]]});
       std::uint32_t first = kNone;
       for (TriangleId u : dt.triangles_around(e)) {
         if (index_of[u] == kNone || local.triangle_deflated[index_of[u]]) continue;
@@ -310,8 +321,9 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       }
     }
     unload(t);
-    const std::lock_guard<std::mutex> lock(closed_mutex);
+    const std::lock_guard<std::mutex> lock(components_mutex);
     for (const auto& p : closed_pairs) closed.unite(p[0], p[1]);
+    for (const auto& p : deflated_pairs) deflated.unite(p[0], p[1]), involved[p[0]] = involved[p[1]] = 1;
   });
 
   // Counts and components.
@@ -322,22 +334,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   }
   for (auto d : cl.triangle_deflated) cl.deflated_triangles += d;
   for (auto g : cl.outside_groups) cl.deflated_vertices += g > 1;
-  {  // OC: deflated triangles, edges and vertices, through shared vertices
-    UnionFind uf(points.size());
-    std::vector<std::uint8_t> involved(points.size(), 0);
-    for (std::size_t k = 0; k < r.triangles.size(); ++k)
-      if (cl.triangle_deflated[k]) {
-        const Triple& v = r.triangles[k];
-        uf.unite(v[0], v[1]), uf.unite(v[0], v[2]);
-        involved[v[0]] = involved[v[1]] = involved[v[2]] = 1;
-      }
-    for (const Owned& o : owned)
-      for (const auto& e : o.deflated_edge_ends) uf.unite(e[0], e[1]), involved[e[0]] = involved[e[1]] = 1;
-    for (VertexId v = 0; v < points.size(); ++v) {
-      if (cl.outside_groups[v] > 1) involved[v] = 1;
-      cl.deflated_components += involved[v] && uf.find(v) == v;
-    }
-  }
+  for (VertexId v = 0; v < points.size(); ++v)  // OC
+    cl.deflated_components += (involved[v] || cl.outside_groups[v] > 1) && deflated.find(v) == v;
   for (std::uint32_t k = 0; k < r.triangles.size(); ++k)  // CC
     cl.closed_components += !cl.triangle_deflated[k] && closed.find(k) == k;
 }
