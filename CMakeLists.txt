@@ -102,7 +102,8 @@ add_library(ishape_tiles
   src/tiles/tiled_bc0.cpp
   src/tiles/tiled_classify.cpp
   src/tiles/tile_store.cpp
-  src/tiles/exact_sphere.cpp)
+  src/tiles/exact_sphere.cpp
+  src/tiles/flight_budget.cpp)
 target_link_libraries(ishape_tiles PUBLIC ishape_bc ishape_label TBB::tbb PRIVATE CGAL::CGAL zstd::libzstd_shared)
 
 # --- the command line ----------------------------------------------------------------------------

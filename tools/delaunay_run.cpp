@@ -179,7 +179,11 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     run.tiling["tiles_recomputed"] = tiled.recomputed;
     run.tiling["triangulations_read_back"] = tiled.reloads;
     run.tiling["memory_limit_bytes"] = common.memory_limit;
-    if (tiled.tiles_in_flight > 0) run.tiling["tiles_in_flight"] = tiled.tiles_in_flight;
+    if (tiled.tiles_in_flight > 0) {
+      run.tiling["tiles_in_flight"] = tiled.tiles_in_flight;
+      run.tiling["tiles_that_waited_for_memory"] = tiled.flight_waits;
+      run.tiling["most_bytes_claimed_by_tiles_in_flight"] = tiled.flight_peak_bytes;
+    }
   }
   return run;
 }

@@ -121,7 +121,8 @@ double estimate_halo(std::span<const Point3> points, const PointIndex& index, st
 
 TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets, const Box3& tile,
                                      std::span<const VertexId> owned, double initial_halo,
-                                     const HaloRounds& fallback) {
+                                     const HaloRounds& fallback,
+                                     const std::function<void(std::size_t held)>& before_round) {
   TileDelaunay out;
   const Box3& global = buckets.box();
   const double scale = global.diagonal();
@@ -358,6 +359,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   for (;;) {
     ++out.rounds;
     if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
+    if (before_round) before_round(local.size());
     dt.insert(points, std::span(local).subspan(inserted), /*needed=*/false);
     inserted = local.size();
     if (dt.dimension() < 3) {

@@ -21,6 +21,7 @@
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/canonical_hash.h"
 #include "ishape/core/union_find.h"
+#include "ishape/tiles/flight_budget.h"
 #include "ishape/tiles/tile_delaunay.h"
 #include "tile_state.h"
 
@@ -184,6 +185,9 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     r.tiles_in_flight = in_flight;
   }
   tbb::task_arena arena(in_flight);
+  std::optional<FlightBudget> budget;
+  if (options.flight_bytes > 0) budget.emplace(options.flight_bytes);
+  auto held_bytes = [](std::size_t held) { return std::uint64_t(kTileBytesPerHeldPoint * double(held)); };
   r.grid_tiles = grid_id;
   std::sort(r.grid_tiles.begin(), r.grid_tiles.end());
 
@@ -209,9 +213,12 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       Tile& t = tiles[i];
+      std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+      if (budget) claim.emplace(*budget);
       bool done = false;
       if (options.store && options.resume) {
         TileStore::ReadResult got = options.store->read(grid_id[i]);
+        if (claim && got.status == TileStore::Status::ok) claim->grow_to(held_bytes(got.record.global.size()));
         if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points, candidates[i])) {
           ++resumed, done = true;
         } else if (got.status != TileStore::Status::missing) {
@@ -225,7 +232,10 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         }
       }
       if (!done) {
-        t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo);
+        std::function<void(std::size_t)> before_round;
+        if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
+        t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
+                                       HaloRounds{}, before_round);
         const FlatDt3& dt = t.td.dt;
         std::vector<TriangleId> mine;
         for (TriangleId u = 0; u < dt.num_triangles(); ++u)
@@ -267,6 +277,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   for (const Tile& t : tiles)
     r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
   r.resumed = resumed, r.recomputed = recomputed;
+  if (budget) r.flight_waits = budget->waits(), r.flight_peak_bytes = budget->peak_claimed();
   index.reset();
 
   end_phase("triangulations", "kruskal");

@@ -186,7 +186,20 @@ TEST(TiledBc0, DefaultTileSizeKeepsEveryTileWithinItsPointsAndFlightBytesBoundTh
   }();
   EXPECT_EQ(tiled.tiles_in_flight, 1);
   EXPECT_LE(tiled.largest_tile, 700u);
-  EXPECT_EQ(tiled.triangles, one_global_run(points).bc0);
+  const auto one_tile = one_global_run(points).bc0;
+  EXPECT_EQ(tiled.triangles, one_tile);
+  // Two in flight by their owned points, but their halos (several held per owned point at 700
+  // a tile) claim more than that as they grow: tiles wait for each other, and nothing changes.
+  o.flight_bytes = std::uint64_t(2 * kTileBytesPerOwnedPoint * double(tiled.largest_tile));
+  const TiledBc0 two = [&] {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    return tiled_local_bc0(points, o);
+  }();
+  EXPECT_EQ(two.tiles_in_flight, 2);
+  EXPECT_GE(double(two.flight_peak_bytes), kTileBytesPerHeldPoint * double(two.most_held) - 1)
+      << "the claims do not count the points a tile holds";
+  EXPECT_GT(double(two.local_points) / double(points.size()), 2.2) << "no tile outgrew its owned estimate";
+  EXPECT_EQ(two.triangles, one_tile);
 }
 
 TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {

@@ -1,5 +1,6 @@
 // include/ishape/tiles/tile_delaunay.h
 #pragma once
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -45,9 +46,12 @@ struct HaloRounds {
 
 // `owned` ascending global ids inside `tile`; `buckets` index all `points`. `initial_halo` < 0:
 // estimated from the spacing of the owned points (k nearest neighbours, nanoflann).
+// `before_round`, if given, is told before each round how many points the tile will hold after
+// it (the tiled run claims their memory there, and may wait: tiles/flight_budget.h).
 TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets,
                                      const Box3& tile, std::span<const VertexId> owned,
-                                     double initial_halo = -1, const HaloRounds& fallback = {});
+                                     double initial_halo = -1, const HaloRounds& fallback = {},
+                                     const std::function<void(std::size_t held)>& before_round = {});
 
 // Owned-point spacing estimate: twice the 90th percentile of the distance to the 8th nearest
 // owned neighbour over a sample of at most 256 owned points. With fewer than 9 owned points (a

@@ -36,7 +36,9 @@ struct TilingOptions {
   // "classification" (for progress lines).
   std::function<void(const char* phase)> phase_started;
   // > 0: the tiles processed at once are as many as fit in this many bytes by the estimate
-  // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads).
+  // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads),
+  // and while they run, their held points (kTileBytesPerHeldPoint each) share it: a tile whose
+  // halo grows past what is left waits for the others (flight_budget.h).
   std::uint64_t flight_bytes = 0;
 };
 
@@ -45,6 +47,9 @@ struct TilingOptions {
 // CGAL's triangulation (about 600 bytes a point) and the flat arrays built from it (about 1 300)
 // alive together when the tile is flattened; rounded up.
 inline constexpr double kTileBytesPerOwnedPoint = 6000;
+// The same per point held (owned or halo): what the tiles in flight claim as their halos grow
+// (flight_budget.h), so that a tile holding many times its owned points is counted as it is.
+inline constexpr double kTileBytesPerHeldPoint = kTileBytesPerOwnedPoint / 2.2;
 
 // A tile side for which no tile owns more than `max_points`: halving from the box's extent until
 // it fits, then bisecting towards the next larger side; 0 when all points fit in one tile.
@@ -93,6 +98,8 @@ struct TiledBc0 {
   std::size_t largest_tile = 0;                     // owned points of the largest tile
   std::size_t most_held = 0;                        // points held by the tile that held the most
   int tiles_in_flight = 0;                          // the bound flight_bytes gave (0: none)
+  std::size_t flight_waits = 0;                     // tiles that waited for the others' memory
+  std::uint64_t flight_peak_bytes = 0;              // the most bytes the tiles in flight claimed
   // With options.classify: what classify_bc0 gives on the global triangulation, computed tile by
   // tile (docs/tiles.md): triangle_deflated in the order of `triangles`, umbrellas and
   // outside_groups per vertex, and every count; `outside` and `edge_deflated` stay empty.
