@@ -70,7 +70,23 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
 // ids then depend on the point set alone, not on CGAL's memory order or the thread count, so
 // every later stage may break ties by id. Vertex ids are lexicographic ranks, so later passes also
 // sweep the points in x and touch a narrow window of vertex ids at a time.
+// Whether the cells are in that order already (a tile's cells read back from the store are):
+// each cell ascending up to one swap of its last two vertices, the sorted tuples increasing.
+// Sorting such cells changes nothing, so it is skipped; CGAL's order fails at once.
+bool cells_canonical(const FlatDt3& out) {
+  std::array<VertexId, 4> last{};
+  for (CellId c = 0; c < out.num_cells(); ++c) {
+    std::array<VertexId, 4> v = out.cell_v[c];
+    if (v[0] >= v[1] || v[1] >= std::min(v[2], v[3]) || v[2] == v[3]) return false;
+    if (v[2] > v[3]) std::swap(v[2], v[3]);
+    if (c > 0 && !(last < v)) return false;
+    last = v;
+  }
+  return true;
+}
+
 void sort_cells_canonically(FlatDt3& out) {
+  if (cells_canonical(out)) return;
   const VertexId n = out.num_vertices();
   const CellId nc = out.num_cells();
   // Each cell's sorted tuple once; then a counting sort by the smallest vertex (never the
