@@ -103,8 +103,12 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
       if (done != total && now - last < std::chrono::seconds(1)) return;
       last = now;
       const double s = std::chrono::duration<double>(now - begin).count();
-      std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s triangulated, %.0f MB in use\n", done, total,
-                   double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
+      if (points_done == 0)  // only tiles resumed from the work directory so far: no rate to give
+        std::fprintf(stderr, "ishape: tiles %zu/%zu, read back from the work directory, %.0f MB in use\n", done,
+                     total, double(current_rss_bytes()) / 1e6);
+      else
+        std::fprintf(stderr, "ishape: tiles %zu/%zu, %.0f points/s triangulated, %.0f MB in use\n", done, total,
+                     double(points_done) / std::max(s, 1e-9), double(current_rss_bytes()) / 1e6);
     };
   if (show_progress(common))
     options.phase_started = [&](const char* phase) {
