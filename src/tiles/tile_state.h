@@ -23,6 +23,9 @@ struct Tile {
   std::size_t held = 0;         // td.global.size()
   std::size_t candidates = 0;   // its local Kruskal candidates (read back from the store)
   std::size_t bc0_owned = 0;    // BC0 triangles it owns (closed so far)
+  // Their global triples, as the closure finds them, when the gathering would otherwise read the
+  // triangulation back only to list them (TiledBc0 without keep_cells).
+  std::vector<Triple> bc0_triples;
   std::vector<bool> in_bc0, edge_done;  // per local triangle, per local edge (bits: they live across the closure)
   std::vector<TriangleId> work;
   std::vector<Triple> inbox, outbox;

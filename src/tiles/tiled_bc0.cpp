@@ -319,6 +319,9 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
 
   end_phase("kruskal", "closure");
   // 4: closure rounds.
+  auto list_owned = [&](Tile& t, TriangleId u) {
+    if (!options.keep_cells) t.bc0_triples.push_back(global_triple(t, u));
+  };
   for (;;) {
     bool any = false;
     for (const Tile& t : tiles) any |= !t.inbox.empty();
@@ -332,7 +335,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         const FlatDt3& dt = t.td.dt;
         for (const Triple& g : t.inbox) {
           const TriangleId u = find_triangle(t, g);
-          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned;
+          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);
         }
         t.inbox.clear();
         while (!t.work.empty()) {
@@ -349,11 +352,12 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
             for (TriangleId w : {b0, b1}) {
               if (w == kNone || t.in_bc0[w]) continue;
               t.in_bc0[w] = true;
-              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned;
+              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned, list_owned(t, w);
               else t.outbox.push_back(global_triple(t, w));
             }
           }
         }
+        t.bc0_triples.shrink_to_fit();  // all tiles' lists are BC0 itself: not twice that
         unload(t);
       }
     });
@@ -373,11 +377,14 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   r.triangles.reserve(bc0_size);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     Tile& t = tiles[i];
-    load(t, grid_id[i], points, options, reloads);
-    const FlatDt3& dt = t.td.dt;
-    for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-      if (t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
-    if (options.keep_cells) {
+    if (!options.keep_cells) {  // listed by the closure: no read-back
+      r.triangles.insert(r.triangles.end(), t.bc0_triples.begin(), t.bc0_triples.end());
+      std::vector<Triple>().swap(t.bc0_triples);
+    } else {
+      load(t, grid_id[i], points, options, reloads);
+      const FlatDt3& dt = t.td.dt;
+      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+        if (t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
       const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
       for (CellId c = 0; c < dt.num_cells(); ++c) {
         const auto& v = dt.cell_v[c];

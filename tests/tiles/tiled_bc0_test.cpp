@@ -68,6 +68,13 @@ void expect_tiles_exact(std::span<const Point3> points, const std::string& what,
     EXPECT_EQ(stitched.cell_v, ref.dt.cell_v) << what << ", " << tiled.tiles << " tiles";
     EXPECT_EQ(stitched.cell_n, ref.dt.cell_n) << what;
     EXPECT_EQ(stitched.tri_v, ref.dt.tri_v) << what;
+    if (pt == 4000) {  // as bc0 runs: no cells delivered, BC0 listed by the closure
+      o.keep_cells = false;
+      const TiledBc0 lean = tiled_local_bc0(points, o);
+      EXPECT_TRUE(lean.cells.empty()) << what;
+      EXPECT_EQ(lean.triangles, ref.bc0) << what << ", " << lean.tiles << " tiles, no cells";
+      expect_classes_equal(lean, ref, what + ", " + std::to_string(lean.tiles) + " tiles, no cells");
+    }
   }
 }
 
