@@ -1,6 +1,10 @@
 // The state of one tile during a tiled run, shared by the phases of tiled_local_bc0
 // (tiled_bc0.cpp: triangulations, candidates, closure; tiled_classify.cpp: classification).
 #pragma once
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -57,6 +61,20 @@ inline TriangleId find_triangle(const Tile& t, const Triple& g) {
   const TriangleId u = ishape::find_triangle(t.td.dt, l);
   if (u == kNone) throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
   return u;
+}
+
+// Runs f(i) for every tile index on the arena's threads, one tile a task, each isolated: a thread
+// that waits inside a tile (for a nested parallel_for of the flattening or a rebuild, or for a
+// FlightBudget claim) never takes up another tile meanwhile. Unisolated, it could: two tiles'
+// memory on one thread, and, with the budget, every thread waiting on claims while the tile that
+// would release one sits below a waiting one on the same thread's stack.
+template <class F>
+void for_each_tile(tbb::task_arena& arena, std::size_t n, F&& f) {
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) tbb::this_task_arena::isolate([&] { f(i); });
+    });
+  });
 }
 
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,

@@ -210,69 +210,66 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
   std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
-  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      Tile& t = tiles[i];
-      std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
-      if (budget) claim.emplace(*budget);
-      bool done = false;
-      if (options.store && options.resume) {
-        TileStore::ReadResult got = options.store->read(grid_id[i]);
-        if (claim && got.status == TileStore::Status::ok) claim->grow_to(held_bytes(got.record.global.size()));
-        if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points, candidates[i])) {
-          ++resumed, done = true;
-        } else if (got.status != TileStore::Status::missing) {
-          ++recomputed;
-          if (options.notice) {
-            const std::lock_guard<std::mutex> lock(progress_mutex);
-            options.notice((got.status == TileStore::Status::ok ? options.store->path(grid_id[i]) + ": holds other points"
-                                                                : got.problem) +
-                           "; recomputing the tile");
-          }
+  for_each_tile(arena, tiles.size(), [&](std::size_t i) {
+    Tile& t = tiles[i];
+    std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+    if (budget) claim.emplace(*budget);
+    bool done = false;
+    if (options.store && options.resume) {
+      TileStore::ReadResult got = options.store->read(grid_id[i]);
+      if (claim && got.status == TileStore::Status::ok) claim->grow_to(held_bytes(got.record.global.size()));
+      if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points, candidates[i])) {
+        ++resumed, done = true;
+      } else if (got.status != TileStore::Status::missing) {
+        ++recomputed;
+        if (options.notice) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);
+          options.notice((got.status == TileStore::Status::ok ? options.store->path(grid_id[i]) + ": holds other points"
+                                                              : got.problem) +
+                         "; recomputing the tile");
         }
-      }
-      if (!done) {
-        std::function<void(std::size_t)> before_round;
-        if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
-        t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
-                                       HaloRounds{}, before_round);
-        const FlatDt3& dt = t.td.dt;
-        std::vector<TriangleId> mine;
-        for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-          if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
-        for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
-        if (options.store) {
-          TileRecord rec;
-          rec.tile = grid_id[i];
-          rec.global = t.td.global;
-          rec.owned = t.td.owned;
-          rec.cells = dt.cell_v;
-          rec.candidates = candidates[i];
-          rec.rounds = t.td.rounds;
-          rec.initial_halo = t.td.initial_halo;
-          options.store->write(rec);
-        }
-      }
-      const FlatDt3& dt = t.td.dt;
-      t.held = t.td.global.size();
-      t.candidates = candidates[i].size();
-      if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
-      t.in_bc0.assign(dt.num_triangles(), false);
-      t.edge_done.assign(dt.num_edges(), false);
-      if (options.store) {  // keep the triangulation while the budget allows
-        const std::size_t bytes = bytes_of(dt);
-        std::size_t was = kept_bytes.load();
-        t.kept = false;
-        while (was + bytes <= options.keep_bytes && !(t.kept = kept_bytes.compare_exchange_weak(was, was + bytes))) {
-        }
-        unload(t);
-      }
-      if (options.progress) {
-        const std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(++tiles_done, tiles.size(), points_done += done ? 0 : t.owned.size());
       }
     }
-  });
+    if (!done) {
+      std::function<void(std::size_t)> before_round;
+      if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
+      t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
+                                     HaloRounds{}, before_round);
+      const FlatDt3& dt = t.td.dt;
+      std::vector<TriangleId> mine;
+      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+        if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
+      for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
+      if (options.store) {
+        TileRecord rec;
+        rec.tile = grid_id[i];
+        rec.global = t.td.global;
+        rec.owned = t.td.owned;
+        rec.cells = dt.cell_v;
+        rec.candidates = candidates[i];
+        rec.rounds = t.td.rounds;
+        rec.initial_halo = t.td.initial_halo;
+        options.store->write(rec);
+      }
+    }
+    const FlatDt3& dt = t.td.dt;
+    t.held = t.td.global.size();
+    t.candidates = candidates[i].size();
+    if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
+    t.in_bc0.assign(dt.num_triangles(), false);
+    t.edge_done.assign(dt.num_edges(), false);
+    if (options.store) {  // keep the triangulation while the budget allows
+      const std::size_t bytes = bytes_of(dt);
+      std::size_t was = kept_bytes.load();
+      t.kept = false;
+      while (was + bytes <= options.keep_bytes && !(t.kept = kept_bytes.compare_exchange_weak(was, was + bytes))) {
+      }
+      unload(t);
+    }
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++tiles_done, tiles.size(), points_done += done ? 0 : t.owned.size());
+    }
   });
   for (const Tile& t : tiles)
     r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
@@ -327,41 +324,38 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     for (const Tile& t : tiles) any |= !t.inbox.empty();
     if (!any) break;
     ++r.closure_rounds;
-    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        Tile& t = tiles[i];
-        if (t.inbox.empty()) continue;
-        load(t, grid_id[i], points, options, reloads);
-        const FlatDt3& dt = t.td.dt;
-        for (const Triple& g : t.inbox) {
-          const TriangleId u = find_triangle(t, g);
-          if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);
-        }
-        t.inbox.clear();
-        while (!t.work.empty()) {
-          const TriangleId u = t.work.back();
-          t.work.pop_back();
-          for (EdgeId e : dt.tri_e[u]) {
-            if (t.edge_done[e]) continue;
-            t.edge_done[e] = true;
-            TriangleId b0 = kNone, b1 = kNone;
-            for (TriangleId w : dt.triangles_around(e)) {
-              if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
-              else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
-            }
-            for (TriangleId w : {b0, b1}) {
-              if (w == kNone || t.in_bc0[w]) continue;
-              t.in_bc0[w] = true;
-              if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned, list_owned(t, w);
-              else t.outbox.push_back(global_triple(t, w));
-            }
+    for_each_tile(arena, tiles.size(), [&](std::size_t i) {
+      Tile& t = tiles[i];
+      if (t.inbox.empty()) return;
+      load(t, grid_id[i], points, options, reloads);
+      const FlatDt3& dt = t.td.dt;
+      for (const Triple& g : t.inbox) {
+        const TriangleId u = find_triangle(t, g);
+        if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);
+      }
+      t.inbox.clear();
+      while (!t.work.empty()) {
+        const TriangleId u = t.work.back();
+        t.work.pop_back();
+        for (EdgeId e : dt.tri_e[u]) {
+          if (t.edge_done[e]) continue;
+          t.edge_done[e] = true;
+          TriangleId b0 = kNone, b1 = kNone;
+          for (TriangleId w : dt.triangles_around(e)) {
+            if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
+            else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
+          }
+          for (TriangleId w : {b0, b1}) {
+            if (w == kNone || t.in_bc0[w]) continue;
+            t.in_bc0[w] = true;
+            if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned, list_owned(t, w);
+            else t.outbox.push_back(global_triple(t, w));
           }
         }
-        t.bc0_triples.shrink_to_fit();  // all tiles' lists are BC0 itself: not twice that
-        unload(t);
       }
+      t.bc0_triples.shrink_to_fit();  // all tiles' lists are BC0 itself: not twice that
+      unload(t);
     });
-  });
     for (Tile& t : tiles) {  // deliver in tile order
       r.messages += t.outbox.size();
       for (const Triple& g : t.outbox) tiles[tile_of(g[0])].inbox.push_back(g);

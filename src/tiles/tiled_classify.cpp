@@ -163,20 +163,14 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   int in_flight = tbb::this_task_arena::max_concurrency();
   if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
   tbb::task_arena arena(in_flight);
-  auto for_each_tile = [&](auto&& f) {
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t i = range.begin(); i != range.end(); ++i) f(i);
-      });
-    });
-  };
+
 
   // 1: pieces, the facets shared with other tiles' cells, and the questions for their owners.
   std::vector<std::uint32_t> pieces(nt);
   std::vector<std::vector<std::pair<Triple, std::uint32_t>>> shared(nt);  // (facet, local piece)
   std::vector<std::vector<std::uint32_t>> infinite(nt);                   // local pieces
   std::vector<std::vector<Request>> asked(nt);                            // by the asking tile
-  for_each_tile([&](std::size_t i) {
+  for_each_tile(arena, nt, [&](std::size_t i) {
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
     const FlatDt3& dt = t.td.dt;
@@ -234,7 +228,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     std::vector<Request>().swap(asked[i]);
   }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order
-  for_each_tile([&](std::size_t i) {
+  for_each_tile(arena, nt, [&](std::size_t i) {
     if (to_owner[i].empty()) return;
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
@@ -270,7 +264,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   CompactSets closed(r.triangles.size()), deflated(points.size());
   std::vector<std::uint8_t> involved(points.size(), 0);
   std::mutex components_mutex;
-  for_each_tile([&](std::size_t i) {
+  for_each_tile(arena, nt, [&](std::size_t i) {
     Tile& t = tiles[i];
     load(t, grid_id[i], points, options, reloads);
     const FlatDt3& dt = t.td.dt;
