@@ -4,9 +4,12 @@
 
 namespace ishape {
 
-FlightBudget::Claim::Claim(FlightBudget& budget) : budget_(budget) {
-  const std::lock_guard<std::mutex> lock(budget_.mutex_);
-  ++budget_.active_;
+FlightBudget::Claim::Claim(FlightBudget& budget, std::uint64_t bytes) : budget_(budget) {
+  {
+    const std::lock_guard<std::mutex> lock(budget_.mutex_);
+    ++budget_.active_;
+  }
+  if (bytes > 0) grow_to(bytes);
 }
 
 FlightBudget::Claim::~Claim() {

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <optional>
 #include <stdexcept>
 #include <span>
 #include <vector>
 
+#include "ishape/tiles/flight_budget.h"
 #include "ishape/tiles/tile_delaunay.h"
 #include "ishape/tiles/tiled_bc0.h"
 
@@ -77,6 +79,12 @@ void for_each_tile(tbb::task_arena& arena, std::size_t n, F&& f) {
   });
 }
 
+// What a tile in flight is budgeted for its held points (flight_budget.h). The passes after the
+// triangulations (the closure, the classification) claim it too, for the rebuilt triangulation
+// and the pass's arrays: two large tiles read back at once were a quarter of the
+// classification's peak at 2·10^7 points (docs/tiles.md).
+inline std::uint64_t held_bytes(std::size_t held) { return std::uint64_t(kTileBytesPerHeldPoint * double(held)); }
+
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
                 std::vector<std::array<VertexId, 4>> cells);
 // Makes td present, reading it back from the store when it was dropped.
@@ -88,6 +96,7 @@ void unload(Tile& t);
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
                     const OwnerOf& tile_of, std::span<const Point3> points,
-                    const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r);
+                    const TilingOptions& options, std::optional<FlightBudget>& budget,
+                    std::atomic<std::size_t>& reloads, TiledBc0& r);
 
 }  // namespace ishape::tiles_internal

@@ -187,7 +187,6 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   tbb::task_arena arena(in_flight);
   std::optional<FlightBudget> budget;
   if (options.flight_bytes > 0) budget.emplace(options.flight_bytes);
-  auto held_bytes = [](std::size_t held) { return std::uint64_t(kTileBytesPerHeldPoint * double(held)); };
   r.grid_tiles = grid_id;
   std::sort(r.grid_tiles.begin(), r.grid_tiles.end());
 
@@ -274,7 +273,6 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   for (const Tile& t : tiles)
     r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
   r.resumed = resumed, r.recomputed = recomputed;
-  if (budget) r.flight_waits = budget->waits(), r.flight_peak_bytes = budget->peak_claimed();
   index.reset();
 
   end_phase("triangulations", "kruskal");
@@ -327,6 +325,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     for_each_tile(arena, tiles.size(), [&](std::size_t i) {
       Tile& t = tiles[i];
       if (t.inbox.empty()) return;
+      std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+      if (budget) claim.emplace(*budget, held_bytes(t.held));
       load(t, grid_id[i], points, options, reloads);
       const FlatDt3& dt = t.td.dt;
       for (const Triple& g : t.inbox) {
@@ -407,10 +407,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
   if (options.classify) {
-    classify_tiles(tiles, grid_id, tile_of, points, options, reloads, r);
+    classify_tiles(tiles, grid_id, tile_of, points, options, budget, reloads, r);
     end_phase("classification", nullptr);
   }
   r.reloads = reloads;
+  if (budget) r.flight_waits = budget->waits(), r.flight_peak_bytes = budget->peak_claimed();
   return r;
 }
 

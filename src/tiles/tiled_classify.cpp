@@ -156,7 +156,8 @@ CellId find_cell(const Tile& t, const Quad& g, VertexId global_inf) {
 
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
                     const OwnerOf& tile_of, std::span<const Point3> points,
-                    const TilingOptions& options, std::atomic<std::size_t>& reloads, TiledBc0& r) {
+                    const TilingOptions& options, std::optional<FlightBudget>& budget,
+                    std::atomic<std::size_t>& reloads, TiledBc0& r) {
   const std::size_t nt = tiles.size();
   const VertexId global_inf = VertexId(points.size());
   const Bc0Index bc0(r.triangles, points.size());
@@ -172,6 +173,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   std::vector<std::vector<Request>> asked(nt);                            // by the asking tile
   for_each_tile(arena, nt, [&](std::size_t i) {
     Tile& t = tiles[i];
+    std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+    if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], points, options, reloads);
     const FlatDt3& dt = t.td.dt;
     const TileView w = view_of(t, bc0);
@@ -231,6 +234,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   for_each_tile(arena, nt, [&](std::size_t i) {
     if (to_owner[i].empty()) return;
     Tile& t = tiles[i];
+    std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+    if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], points, options, reloads);
     const TileView w = view_of(t, bc0);
     for (const Request& q : to_owner[i]) {
@@ -266,6 +271,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   std::mutex components_mutex;
   for_each_tile(arena, nt, [&](std::size_t i) {
     Tile& t = tiles[i];
+    std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
+    if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], points, options, reloads);
     const FlatDt3& dt = t.td.dt;
     const TileView w = view_of(t, bc0);

@@ -20,7 +20,8 @@ class FlightBudget {
   // One tile's claim, from its start to its end (returned when destroyed).
   class Claim {
    public:
-    explicit Claim(FlightBudget& budget);
+    // Claims `bytes` at once (as grow_to).
+    explicit Claim(FlightBudget& budget, std::uint64_t bytes = 0);
     ~Claim();
     Claim(const Claim&) = delete;
     Claim& operator=(const Claim&) = delete;
