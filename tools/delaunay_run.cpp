@@ -51,18 +51,21 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                          const std::string& input, StageTimer& timer, bool stitch, bool classify) {
   DelaunayRun run;
   // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
-  // tiles, a quarter of the limit for the tiles in flight, one per thread (half stays for kept
-  // triangulations, the rest for the points and their search structures). The stages after the
-  // tiles still hold the whole triangulation, which is said (docs/tiles.md).
+  // tiles. The tiles in flight (one per thread) get three quarters of what the limit leaves after
+  // the whole-input arrays, and at least a quarter of it; kept triangulations get the rest (at
+  // most half), the others are read back from the store. Larger tiles hold fewer halo points
+  // and certify fewer cells twice (docs/tiles.md, "Tile size and tiles in flight"). The stages
+  // after the tiles still hold the whole triangulation, which is said (docs/tiles.md).
   constexpr double kOneTileBytesPerPoint = 2600;  // bench/ishape_bench_tiles: flat Delaunay + BC0
   const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
-  const std::uint64_t flight_bytes = common.memory_limit / 4;
   // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
   // "Session 12"): during the triangulations the points and their k-d tree with its own copy
   // of them (about 80 bytes a point at 2·10^7), after them BC0 (28), the points and the
   // classification's arrays and lists (estimated, about 90 together).
   constexpr double kGlobalBytesPerPoint = 120;
   const double global_bytes = kGlobalBytesPerPoint * double(points.points.size());
+  const std::uint64_t flight_bytes = std::max<std::uint64_t>(
+      common.memory_limit / 4, std::uint64_t(std::max(0.0, 0.75 * (double(common.memory_limit) - global_bytes))));
   double tile_size = common.tile_size;
   if (tile_size < 0 && common.memory_limit > 0 && double(common.memory_limit) < one_tile_bytes) {
     const double per_tile = double(flight_bytes) / (kTileBytesPerOwnedPoint * worker_threads(common));
