@@ -187,14 +187,17 @@ TEST(TiledBc0, DefaultTileSizeKeepsEveryTileWithinItsPointsAndFlightBytesBoundTh
   TilingOptions o;
   o.tile_size = default_tile_size(points, 700);
   o.flight_bytes = 1;  // less than any tile: one at a time
+  o.classify = true;    // the closure and the classification claim the budget too
   const TiledBc0 tiled = [&] {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
     return tiled_local_bc0(points, o);
   }();
   EXPECT_EQ(tiled.tiles_in_flight, 1);
   EXPECT_LE(tiled.largest_tile, 700u);
-  const auto one_tile = one_global_run(points).bc0;
+  const Reference ref = one_global_run(points);
+  const auto& one_tile = ref.bc0;
   EXPECT_EQ(tiled.triangles, one_tile);
+  expect_classes_equal(tiled, ref, "one tile in flight");
   // Two in flight by their owned points, but their halos (several held per owned point at 700
   // a tile) claim more than that as they grow: tiles wait for each other, and nothing changes.
   o.flight_bytes = std::uint64_t(2 * kTileBytesPerOwnedPoint * double(tiled.largest_tile));
@@ -207,6 +210,7 @@ TEST(TiledBc0, DefaultTileSizeKeepsEveryTileWithinItsPointsAndFlightBytesBoundTh
       << "the claims do not count the points a tile holds";
   EXPECT_GT(double(two.local_points) / double(points.size()), 2.2) << "no tile outgrew its owned estimate";
   EXPECT_EQ(two.triangles, one_tile);
+  expect_classes_equal(two, ref, "two tiles in flight");
 }
 
 TEST(TileDelaunay, ACellWhoseSphereHoldsAPointBeyondTheHaloIsNotCertified) {
