@@ -254,30 +254,43 @@ std::vector<Kernel::Point_3> cgal_points(std::span<const Point3> points) {
 
 // Neighbours from the cells' vertices alone: the four facets of every cell, bucketed by their
 // smallest vertex, each bucket sorted; equal facets pair up, and each must appear exactly twice.
+// A facet is its two larger vertices packed in one integer (the bucket gives the smallest), so
+// the buckets sort as integer pairs (the tiles' read-backs spend a third of their time here).
 void find_neighbours(FlatDt3& out) {
   const VertexId n = out.num_vertices();
   const CellId nc = out.num_cells();
-  using Facet = std::pair<std::array<VertexId, 3>, std::uint64_t>;  // (sorted vertices, c * 4 + i)
-  std::vector<std::uint32_t> start(std::size_t(n) + 2, 0);
-  auto facet_of = [&](CellId c, int i) {
-    std::array<VertexId, 3> f;
-    int m = 0;
-    for (int k = 0; k < 4; ++k)
-      if (k != i) f[m++] = out.cell_v[c][k];
-    std::sort(f.begin(), f.end());
-    return f;
+  struct Facet {
+    std::uint64_t key;   // second << 32 | third vertex
+    std::uint64_t slot;  // c * 4 + i
+    bool operator<(const Facet& o) const { return key != o.key ? key < o.key : slot < o.slot; }
   };
-  for (CellId c = 0; c < nc; ++c)
-    for (int i = 0; i < 4; ++i) ++start[facet_of(c, i)[0] + 1];
+  // A cell's vertices sorted, with their slots: the facet opposite the j-th smallest is the
+  // other three in order, in the bucket of the smallest (the second smallest when j = 0).
+  auto sorted_cell = [&](CellId c) {
+    std::array<std::pair<VertexId, int>, 4> v;
+    for (int k = 0; k < 4; ++k) v[k] = {out.cell_v[c][k], k};
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::vector<std::uint32_t> start(std::size_t(n) + 2, 0);
+  for (CellId c = 0; c < nc; ++c) {
+    const auto v = sorted_cell(c);
+    start[v[0].first + 1] += 3, ++start[v[1].first + 1];
+  }
   for (VertexId v = 0; v <= n; ++v) start[v + 1] += start[v];
   std::vector<Facet> facets(start[n + 1]);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (CellId c = 0; c < nc; ++c)
-      for (int i = 0; i < 4; ++i) {
-        const auto f = facet_of(c, i);
-        facets[fill[f[0]]++] = {f, std::uint64_t(c) * 4 + std::uint64_t(i)};
+    for (CellId c = 0; c < nc; ++c) {
+      const auto v = sorted_cell(c);
+      for (int j = 0; j < 4; ++j) {
+        std::array<VertexId, 3> f;
+        int m = 0;
+        for (int k = 0; k < 4; ++k)
+          if (k != j) f[m++] = v[k].first;
+        facets[fill[f[0]]++] = {std::uint64_t(f[1]) << 32 | f[2], std::uint64_t(c) * 4 + std::uint64_t(v[j].second)};
       }
+    }
   }
   out.cell_n.assign(nc, {kNone, kNone, kNone, kNone});
   std::vector<std::uint8_t> bad(std::size_t(n) + 1, 0);
@@ -285,11 +298,11 @@ void find_neighbours(FlatDt3& out) {
     const auto first = facets.begin() + start[v], last = facets.begin() + start[v + 1];
     std::sort(first, last);
     for (auto it = first; it != last; it += 2) {
-      if (it + 1 == last || it[0].first != it[1].first || (it + 2 != last && it[2].first == it[0].first)) {
+      if (it + 1 == last || it[0].key != it[1].key || (it + 2 != last && it[2].key == it[0].key)) {
         bad[v] = 1;
         return;
       }
-      const std::uint64_t a = it[0].second, b = it[1].second;
+      const std::uint64_t a = it[0].slot, b = it[1].slot;
       out.cell_n[a / 4][a % 4] = CellId(b / 4);
       out.cell_n[b / 4][b % 4] = CellId(a / 4);
     }
