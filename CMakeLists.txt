@@ -103,7 +103,8 @@ add_library(ishape_tiles
   src/tiles/tiled_classify.cpp
   src/tiles/tile_store.cpp
   src/tiles/exact_sphere.cpp
-  src/tiles/flight_budget.cpp)
+  src/tiles/flight_budget.cpp
+  src/tiles/memory_plan.cpp)
 target_link_libraries(ishape_tiles PUBLIC ishape_bc ishape_label TBB::tbb PRIVATE CGAL::CGAL zstd::libzstd_shared)
 
 # --- the command line ----------------------------------------------------------------------------

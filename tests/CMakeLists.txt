@@ -32,6 +32,7 @@ add_executable(ishape_tests
   e2e/surface_3d_quality_test.cpp
   tiles/exact_sphere_test.cpp
   tiles/flight_budget_test.cpp
+  tiles/memory_plan_test.cpp
   tiles/point_index_test.cpp
   tiles/tiled_bc0_test.cpp
   tiles/tile_store_test.cpp)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 
+#include "ishape/tiles/memory_plan.h"
 #include "ishape/tiles/tiled_bc0.h"
 
 namespace ishape::cli {
@@ -51,31 +52,19 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                          const std::string& input, StageTimer& timer, bool stitch, bool classify) {
   DelaunayRun run;
   // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
-  // tiles. The tiles in flight (one per thread) get three quarters of what the limit leaves after
-  // the whole-input arrays, and at least a quarter of it; kept triangulations get the rest (at
-  // most half), the others are read back from the store. Larger tiles hold fewer halo points
-  // and certify fewer cells twice (docs/tiles.md, "Tile size and tiles in flight"). The stages
-  // after the tiles still hold the whole triangulation, which is said (docs/tiles.md).
-  constexpr double kOneTileBytesPerPoint = 2600;  // bench/ishape_bench_tiles: flat Delaunay + BC0
-  const double one_tile_bytes = kOneTileBytesPerPoint * double(points.points.size());
-  // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
-  // "Session 12"): during the triangulations the points and their k-d tree with its own copy
-  // of them (about 80 bytes a point at 2·10^7), after them BC0 (28), the points and the
-  // classification's arrays and lists (estimated, about 90 together).
-  constexpr double kGlobalBytesPerPoint = 120;
-  const double global_bytes = kGlobalBytesPerPoint * double(points.points.size());
-  const std::uint64_t flight_bytes = std::max<std::uint64_t>(
-      common.memory_limit / 4, std::uint64_t(std::max(0.0, 0.75 * (double(common.memory_limit) - global_bytes))));
+  // tiles of the side plan_tile_memory gives (tiles/memory_plan.h). The stages after the tiles
+  // still hold the whole triangulation, which is said (docs/tiles.md).
+  const TileMemoryPlan plan = common.memory_limit > 0
+                                  ? plan_tile_memory(points.points.size(), common.memory_limit, worker_threads(common))
+                                  : TileMemoryPlan{};
   double tile_size = common.tile_size;
-  if (tile_size < 0 && common.memory_limit > 0 && double(common.memory_limit) < one_tile_bytes) {
-    const double per_tile = double(flight_bytes) / (kTileBytesPerOwnedPoint * worker_threads(common));
-    // Below ~16 000 points a tile, halos cost more than the tiles save (docs/tiles.md).
-    tile_size = default_tile_size(points.points, std::size_t(std::max(per_tile, 16000.0)));
+  if (tile_size < 0 && common.memory_limit > 0 && !plan.one_tile) {
+    tile_size = default_tile_size(points.points, plan.max_tile_points);
     if (!common.quiet && stitch)
       std::fprintf(stderr,
                    "ishape: --memory-limit %.0f MB: tiles of side %g; it bounds the tile phase only: the "
                    "stages after it hold the whole triangulation, about %.0f MB\n",
-                   double(common.memory_limit) / 1048576.0, tile_size, one_tile_bytes / 1048576.0);
+                   double(common.memory_limit) / 1048576.0, tile_size, plan.one_tile_bytes / 1048576.0);
     else if (!common.quiet)
       std::fprintf(stderr, "ishape: --memory-limit %.0f MB: tiles of side %g (BC0 classified tile by tile)\n",
                    double(common.memory_limit) / 1048576.0, tile_size);
@@ -88,16 +77,16 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   if (points.points.size() < 4)
     throw InputError(input + ": only " + std::to_string(points.points.size()) +
                      " point(s); at least 4 are needed in 3D");
-  if (common.memory_limit > 0 && !common.quiet && global_bytes + double(flight_bytes) > double(common.memory_limit))
+  if (common.memory_limit > 0 && !common.quiet && plan.may_exceed)
     std::fprintf(stderr,
                  "ishape: warning: --memory-limit %.0f MB may be exceeded: the points, BC0 and its classification "
                  "stay in memory, about %.0f MB for %zu points (per-tile point files are not built yet)\n",
-                 double(common.memory_limit) / 1048576.0, global_bytes / 1048576.0, points.points.size());
+                 double(common.memory_limit) / 1048576.0, plan.global_bytes / 1048576.0, points.points.size());
   TilingOptions options;
   options.tile_size = tile_size;
   options.keep_cells = stitch;
   options.classify = classify || !stitch;
-  options.flight_bytes = flight_bytes;
+  options.flight_bytes = plan.flight_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
   if (show_progress(common))
@@ -135,11 +124,8 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     store.emplace(work->path(), tiling_run_key(points.points, options));
     options.store = &*store;
     options.resume = common.resume;
-    // Triangulations stay in memory in what the limit leaves after the tiles in flight and the
-    // global arrays, at most half of it; the others are read back from the store.
-    if (common.memory_limit > 0)
-      options.keep_bytes = std::uint64_t(std::clamp(double(common.memory_limit) - double(flight_bytes) - global_bytes,
-                                                     0.0, double(common.memory_limit / 2)));
+    // Triangulations stay in memory in what the plan leaves them; the others are read back.
+    if (common.memory_limit > 0) options.keep_bytes = plan.keep_bytes;
     if (!common.quiet)
       options.notice = [](const std::string& line) { std::fprintf(stderr, "ishape: warning: %s\n", line.c_str()); };
   }

@@ -1,0 +1,34 @@
+// include/ishape/tiles/memory_plan.h
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace ishape {
+
+// What a one-tile run takes per point (bench/ishape_bench_tiles: flat Delaunay and BC0).
+inline constexpr double kOneTileBytesPerPoint = 2600;
+// What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
+// "Session 12"): during the triangulations the points and their k-d tree with its own copy of
+// them (about 80 bytes a point at 2·10^7), after them BC0 (28), the points and the
+// classification's arrays and lists (estimated, about 90 together).
+inline constexpr double kGlobalBytesPerPoint = 120;
+
+// How `--memory-limit` is shared by a tiled run (docs/tiles.md, "Tile size and tiles in flight").
+struct TileMemoryPlan {
+  bool one_tile = false;            // a one-tile run fits: tiling would only cost time
+  double one_tile_bytes = 0;        // its estimate
+  double global_bytes = 0;          // the whole-input arrays of a tiled run
+  std::uint64_t flight_bytes = 0;   // the tiles in flight (flight_budget.h)
+  std::uint64_t keep_bytes = 0;     // triangulations kept in memory between phases
+  std::size_t max_tile_points = 0;  // owned points of the largest tile, for the tile side
+  bool may_exceed = false;          // the whole-input arrays and the tiles in flight pass the limit
+};
+
+// The tiles in flight get three quarters of what the limit leaves after the whole-input arrays,
+// and at least a quarter of the limit; kept triangulations what is left after both (at most a
+// quarter of what the arrays leave); the largest tile is what the tiles in flight hold one per thread at
+// kTileBytesPerOwnedPoint, never below 16 000 points (below that, halos cost more than the
+// tiles save). `memory_limit` > 0.
+TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads);
+
+}  // namespace ishape

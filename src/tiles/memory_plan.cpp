@@ -1,0 +1,26 @@
+#include "ishape/tiles/memory_plan.h"
+
+#include <algorithm>
+
+#include "ishape/tiles/tiled_bc0.h"
+
+namespace ishape {
+
+TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads) {
+  TileMemoryPlan p;
+  const double limit = double(memory_limit), n = double(points);
+  p.one_tile_bytes = kOneTileBytesPerPoint * n;
+  p.one_tile = p.one_tile_bytes <= limit;
+  p.global_bytes = kGlobalBytesPerPoint * n;
+  // Larger tiles hold fewer halo points per point and read fewer triangulations back: at 2·10^6
+  // points under 2 GiB, 48 tiles instead of the quarter's 137 took 158 s instead of 238.
+  p.flight_bytes = std::max<std::uint64_t>(memory_limit / 4,
+                                           std::uint64_t(std::max(0.0, 0.75 * (limit - p.global_bytes))));
+  p.keep_bytes = std::uint64_t(std::max(0.0, limit - double(p.flight_bytes) - p.global_bytes));
+  const double per_tile = double(p.flight_bytes) / (kTileBytesPerOwnedPoint * std::max(threads, 1));
+  p.max_tile_points = std::size_t(std::max(per_tile, 16000.0));
+  p.may_exceed = p.global_bytes + double(p.flight_bytes) > limit;
+  return p;
+}
+
+}  // namespace ishape
