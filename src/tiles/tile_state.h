@@ -81,8 +81,7 @@ void for_each_tile(tbb::task_arena& arena, std::size_t n, F&& f) {
 
 // What a tile in flight is budgeted for its held points (flight_budget.h). The passes after the
 // triangulations (the closure, the classification) claim it too, for the rebuilt triangulation
-// and the pass's arrays: two large tiles read back at once were a quarter of the
-// classification's peak at 2·10^7 points (docs/tiles.md).
+// and the pass's arrays, so that two large tiles are not read back at once unbudgeted.
 inline std::uint64_t held_bytes(std::size_t held) { return std::uint64_t(kTileBytesPerHeldPoint * double(held)); }
 
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,

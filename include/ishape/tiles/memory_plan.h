@@ -26,9 +26,9 @@ struct TileMemoryPlan {
 
 // The tiles in flight get three quarters of what the limit leaves after the whole-input arrays,
 // and at least a quarter of the limit; kept triangulations what is left after both (at most a
-// quarter of what the arrays leave); the largest tile is what the tiles in flight hold one per thread at
-// kTileBytesPerOwnedPoint, never below 16 000 points (below that, halos cost more than the
-// tiles save). `memory_limit` > 0.
+// quarter of what the arrays leave). The largest tile is what the tiles in flight hold, one per
+// thread at kTileBytesPerOwnedPoint, never below 16 000 points (below that, halos cost more than
+// the tiles save). `memory_limit` > 0.
 TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads);
 
 }  // namespace ishape

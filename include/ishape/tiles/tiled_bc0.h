@@ -38,7 +38,8 @@ struct TilingOptions {
   // > 0: the tiles processed at once are as many as fit in this many bytes by the estimate
   // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads),
   // and while they run, their held points (kTileBytesPerHeldPoint each) share it: a tile whose
-  // halo grows past what is left waits for the others (flight_budget.h).
+  // halo grows past what is left waits for the others (flight_budget.h). The closure and the
+  // classification claim the same for each tile they read back.
   std::uint64_t flight_bytes = 0;
 };
 
