@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "ishape/core/small_counts.h"
 #include "ishape/core/union_find.h"
 #include "tile_state.h"
 
@@ -254,20 +255,23 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   // 3: each tile classifies its part; what it owns goes into the result.
   Bc0Classification& cl = r.classes;
   cl.triangle_deflated.assign(r.triangles.size(), 0);
-  cl.umbrellas.assign(points.size(), 0);
-  cl.outside_groups.assign(points.size(), 0);
+  SmallCounts umbrellas(points.size()), outside_groups(points.size());
   struct Owned {
     std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
   };
   std::vector<Owned> owned(nt);
-  // The components are joined as each tile finds its pairs, under one lock (listed until the
-  // end, the pairs were about 12 bytes a point for CC and 22 for OC, 450 MB at 2·10^7; a union's
-  // result does not depend on the order of the unions):
-  //  * CC: the non-deflated BC0 triangles, through shared edges;
-  //  * OC: deflated triangles, edges and vertices, through shared vertices (`involved` marks the
-  //    vertices of deflated triangles and edges; deflated vertices are added at the end).
-  CompactSets closed(r.triangles.size()), deflated(points.size());
-  std::vector<std::uint8_t> involved(points.size(), 0);
+  // The components, without a set per BC0 triangle (4 bytes each, 170 MB at 2·10^7 points):
+  //  * CC, the non-deflated BC0 triangles through shared edges: each tile joins those around the
+  //    edges it owns into local components; a triangle in components of two tiles (one of them its
+  //    owner) joins those, listed by its index (closed_links);
+  //  * OC, deflated triangles, edges and vertices through shared vertices: joined over the global
+  //    vertices as each tile finds its pairs, under one lock (a union's result does not depend on
+  //    the order of the unions; `involved` marks the vertices of deflated triangles and edges,
+  //    deflated vertices are added at the end).
+  std::vector<std::uint32_t> closed_pieces(nt, 0);
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> closed_links(nt);  // (BC0 index, local component)
+  CompactSets deflated(points.size());
+  std::vector<bool> involved(points.size(), false);
   std::mutex components_mutex;
   for_each_tile(arena, nt, [&](std::size_t i) {
     Tile& t = tiles[i];
@@ -290,24 +294,27 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       if (w.bc[u]) bc.push_back(u);
     const Bc0Classification local = classify_bc0(dt, bc, outside);
     Owned& o = owned[i];
-    std::vector<std::array<std::uint32_t, 2>> closed_pairs;  // BC0 indices sharing an owned edge
-    std::vector<std::array<VertexId, 2>> deflated_pairs;     // global ends of owned deflated entities
+    auto owned_triangle = [&](std::size_t k) { return bool(t.td.owned[dt.tri_v[bc[k]][0]]); };
+    std::vector<std::array<VertexId, 2>> deflated_pairs;  // global ends of owned deflated entities
     std::vector<std::uint32_t> index_of(dt.num_triangles(), kNone);  // local BC position
     for (std::size_t k = 0; k < bc.size(); ++k) {
       index_of[bc[k]] = std::uint32_t(k);
-      if (!t.td.owned[dt.tri_v[bc[k]][0]]) continue;
+      if (!owned_triangle(k)) continue;
       const Triple g = global_triple(t, bc[k]);
       cl.triangle_deflated[bc0.find(g)] = local.triangle_deflated[k];
       if (local.triangle_deflated[k]) deflated_pairs.push_back({g[0], g[1]}), deflated_pairs.push_back({g[0], g[2]});
     }
     for (VertexId v = 0; v < dt.num_vertices(); ++v)
       if (t.td.owned[v]) {
-        cl.umbrellas[t.td.global[v]] = local.umbrellas[v];
-        cl.outside_groups[t.td.global[v]] = local.outside_groups[v];
+        umbrellas.set(t.td.global[v], local.umbrellas[v]);
+        outside_groups.set(t.td.global[v], local.outside_groups[v]);
       }
     for (CellId c = 0; c < dt.num_cells(); ++c)
       if (w.piece[c] != kNone) ++o.cells, o.outside_cells += outside[c];
     for (TriangleId u = 0; u < dt.num_triangles(); ++u) o.triangles += t.td.owned[dt.tri_v[u][0]];
+    CompactSets closed(bc.size());  // over local BC positions
+    std::vector<std::uint8_t> in_component(bc.size(), 0);
+    for (std::size_t k = 0; k < bc.size(); ++k) in_component[k] = owned_triangle(k) && !local.triangle_deflated[k];
     for (EdgeId e = 0; e < dt.num_edges(); ++e) {
       const auto& ev = dt.edge_v[e];
       if (!t.td.owned[ev[0]]) continue;
@@ -315,17 +322,30 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       if (local.edge_deflated[e]) ++o.deflated_edges, deflated_pairs.push_back({t.td.global[ev[0]], t.td.global[ev[1]]});
       std::uint32_t first = kNone;
       for (TriangleId u : dt.triangles_around(e)) {
-        if (index_of[u] == kNone || local.triangle_deflated[index_of[u]]) continue;
-        const std::uint32_t g = bc0.find(global_triple(t, u));
-        if (first == kNone) first = g;
-        else closed_pairs.push_back({first, g});
+        const std::uint32_t k = index_of[u];
+        if (k == kNone || local.triangle_deflated[k]) continue;
+        in_component[k] = 1;
+        if (first == kNone) first = k;
+        else closed.unite(first, k);
       }
+    }
+    // The local components, numbered by their smallest member; a triangle another tile can also
+    // hold in a component is listed: one it does not own, or one it owns with a vertex it does not
+    // (another tile holds a triangle only around an edge it owns, so through such a vertex).
+    std::vector<std::uint32_t> component(bc.size(), kNone);
+    for (std::size_t k = 0; k < bc.size(); ++k) {
+      if (!in_component[k]) continue;
+      const std::uint32_t root = closed.find(std::uint32_t(k));
+      if (component[root] == kNone) component[root] = closed_pieces[i]++;
+      const auto& v = dt.tri_v[bc[k]];
+      if (!owned_triangle(k) || !t.td.owned[v[1]] || !t.td.owned[v[2]])
+        closed_links[i].push_back({bc0.find(global_triple(t, bc[k])), component[root]});
     }
     unload(t);
     const std::lock_guard<std::mutex> lock(components_mutex);
-    for (const auto& p : closed_pairs) closed.unite(p[0], p[1]);
-    for (const auto& p : deflated_pairs) deflated.unite(p[0], p[1]), involved[p[0]] = involved[p[1]] = 1;
+    for (const auto& p : deflated_pairs) deflated.unite(p[0], p[1]), involved[p[0]] = involved[p[1]] = true;
   });
+  cl.umbrellas = umbrellas.widen();
 
   // Counts and components.
   for (const Owned& o : owned) {
@@ -334,11 +354,30 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     r.delaunay_cells += o.cells, r.delaunay_triangles += o.triangles, r.delaunay_edges += o.edges;
   }
   for (auto d : cl.triangle_deflated) cl.deflated_triangles += d;
-  for (auto g : cl.outside_groups) cl.deflated_vertices += g > 1;
-  for (VertexId v = 0; v < points.size(); ++v)  // OC
-    cl.deflated_components += (involved[v] || cl.outside_groups[v] > 1) && deflated.find(v) == v;
-  for (std::uint32_t k = 0; k < r.triangles.size(); ++k)  // CC
-    cl.closed_components += !cl.triangle_deflated[k] && closed.find(k) == k;
+  for (VertexId v = 0; v < points.size(); ++v) {  // OC
+    const bool deflated_vertex = outside_groups.above_one(v);
+    cl.deflated_vertices += deflated_vertex;
+    cl.deflated_components += (involved[v] || deflated_vertex) && deflated.find(v) == v;
+  }
+  deflated = CompactSets{}, std::vector<bool>().swap(involved);
+  cl.outside_groups = outside_groups.widen();
+  {  // CC
+    std::vector<std::uint32_t> closed_base(nt + 1, 0);
+    for (std::size_t i = 0; i < nt; ++i) closed_base[i + 1] = closed_base[i] + closed_pieces[i];
+    std::vector<std::array<std::uint32_t, 2>> links;
+    std::size_t total = 0;
+    for (const auto& list : closed_links) total += list.size();
+    links.reserve(total);
+    for (std::size_t i = 0; i < nt; ++i) {
+      for (const auto& [g, c] : closed_links[i]) links.push_back({g, closed_base[i] + c});
+      std::vector<std::array<std::uint32_t, 2>>().swap(closed_links[i]);
+    }
+    std::sort(links.begin(), links.end());
+    CompactSets closed(closed_base[nt]);
+    for (std::size_t k = 1; k < links.size(); ++k)
+      if (links[k][0] == links[k - 1][0]) closed.unite(links[k][1], links[k - 1][1]);
+    for (std::uint32_t c = 0; c < closed_base[nt]; ++c) cl.closed_components += closed.find(c) == c;
+  }
 }
 
 }  // namespace ishape::tiles_internal
