@@ -163,9 +163,18 @@ bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  // The k-d tree over all points serves the triangulations only (about 41 bytes a point).
-  std::optional<PointIndex> index(std::in_place, points);
-  r.grid = make_tile_grid(index->box(), options.tile_size);
+  // The k-d tree over all points serves the triangulations only (about 41 bytes a point). A
+  // resumed run builds it only when a tile has to be triangulated (one thread builds it then).
+  std::optional<PointIndex> index;
+  std::once_flag index_built;
+  if (!(options.store && options.resume)) index.emplace(points);
+  auto point_index = [&]() -> const PointIndex& {
+    std::call_once(index_built, [&] {
+      if (!index) index.emplace(points);
+    });
+    return *index;
+  };
+  r.grid = make_tile_grid(bounding_box(points), options.tile_size);
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
   std::vector<Tile> tiles;
   std::vector<std::uint32_t> grid_id;
@@ -232,7 +241,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (!done) {
       std::function<void(std::size_t)> before_round;
       if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
-      t.td = certified_tile_delaunay(points, *index, r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
+      t.td = certified_tile_delaunay(points, point_index(), r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
                                      HaloRounds{}, before_round);
       const FlatDt3& dt = t.td.dt;
       std::vector<TriangleId> mine;
@@ -255,8 +264,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     t.held = t.td.global.size();
     t.candidates = candidates[i].size();
     if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
-    t.in_bc0.assign(dt.num_triangles(), false);
-    t.edge_done.assign(dt.num_edges(), false);
+    t.triangles = dt.num_triangles(), t.edges = dt.num_edges();
     if (options.store) {  // keep the triangulation while the budget allows
       const std::size_t bytes = bytes_of(dt);
       std::size_t was = kept_bytes.load();
@@ -329,6 +337,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       if (budget) claim.emplace(*budget, held_bytes(t.held));
       load(t, grid_id[i], points, options, reloads);
       const FlatDt3& dt = t.td.dt;
+      if (t.in_bc0.empty()) t.in_bc0.assign(t.triangles, false), t.edge_done.assign(t.edges, false);
       for (const Triple& g : t.inbox) {
         const TriangleId u = find_triangle(t, g);
         if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);
@@ -378,7 +387,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       load(t, grid_id[i], points, options, reloads);
       const FlatDt3& dt = t.td.dt;
       for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-        if (t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
+        if (!t.in_bc0.empty() && t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
       const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
       for (CellId c = 0; c < dt.num_cells(); ++c) {
         const auto& v = dt.cell_v[c];
