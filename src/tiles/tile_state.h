@@ -22,7 +22,8 @@ namespace ishape::tiles_internal {
 using Triple = std::array<VertexId, 3>;
 
 struct Tile {
-  std::vector<VertexId> owned;  // global ids, ascending
+  std::vector<VertexId> owned;  // global ids, ascending; dropped after the triangulations
+  std::size_t owned_count = 0;  // set then
   // td.dt, td.global and td.owned are empty while the tile is only in the store (not kept).
   TileDelaunay td;
   bool kept = true;             // td stays in memory between the phases
@@ -91,8 +92,8 @@ inline std::uint64_t held_bytes(std::size_t held) { return std::uint64_t(kTileBy
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
                 std::vector<std::array<VertexId, 4>> cells);
 // Makes td present, reading it back from the store when it was dropped.
-void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
-          std::atomic<std::size_t>& reloads);
+void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
+          const TilingOptions& options, std::atomic<std::size_t>& reloads);
 // Drops td again unless it is kept in memory.
 void unload(Tile& t);
 

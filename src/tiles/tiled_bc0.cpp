@@ -104,11 +104,16 @@ bool holds_owned(const TileRecord& r, const std::vector<VertexId>& owned) {
   return k == owned.size();
 }
 
-void load(Tile& t, std::uint32_t grid_tile, std::span<const Point3> points, const TilingOptions& options,
-          std::atomic<std::size_t>& reloads) {
+void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
+          const TilingOptions& options, std::atomic<std::size_t>& reloads) {
   if (t.kept || t.td.dt.num_cells() > 0) return;
   TileRecord r = options.store->read_or_throw(grid_tile);
-  if (!holds_owned(r, t.owned) || r.global.size() != t.held)
+  // As many owned points as the tile has, each of them in the tile: its owned points.
+  std::size_t owned = 0;
+  bool ours = r.global.size() == t.held && r.owned.size() == r.global.size();
+  for (std::size_t q = 0; ours && q < r.global.size(); ++q)
+    if (r.owned[q]) ++owned, ours = r.global[q] < points.size() && grid.tile_of(points[r.global[q]]) == grid_tile;
+  if (!ours || owned != t.owned_count)
     throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
   t.td.global = std::move(r.global);
   t.td.owned = std::move(r.owned);
@@ -282,6 +287,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
   r.resumed = resumed, r.recomputed = recomputed;
   index.reset();
+  for (Tile& t : tiles) t.owned_count = t.owned.size(), std::vector<VertexId>().swap(t.owned);  // 4 bytes a point
 
   end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
@@ -335,7 +341,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       if (t.inbox.empty()) return;
       std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
       if (budget) claim.emplace(*budget, held_bytes(t.held));
-      load(t, grid_id[i], points, options, reloads);
+      load(t, grid_id[i], r.grid, points, options, reloads);
       const FlatDt3& dt = t.td.dt;
       if (t.in_bc0.empty()) t.in_bc0.assign(t.triangles, false), t.edge_done.assign(t.edges, false);
       for (const Triple& g : t.inbox) {
@@ -372,6 +378,16 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
   }
 
+  // The closure's lists keep their largest capacity when cleared: S alone passed through the
+  // inboxes (12 bytes a triangle, about 180 MB at 2·10^7 points). Dropped before the result is
+  // reserved (the gathering's peak at 2·10^7 held them, the tiles' lists and the result at once),
+  // except for the bits a gathering that reads the triangulations back still needs.
+  for (Tile& t : tiles) {
+    std::vector<TriangleId>().swap(t.work);
+    std::vector<Triple>().swap(t.inbox);
+    std::vector<Triple>().swap(t.outbox);
+    if (!options.keep_cells) std::vector<bool>().swap(t.in_bc0), std::vector<bool>().swap(t.edge_done);
+  }
   end_phase("closure", "gathering");
   // The result, and every cell once (from the tile owning its smallest vertex). Reserved exactly:
   // growing, BC0 (12 bytes a triangle, about 2.3 triangles a point) would be copied on the way.
@@ -384,7 +400,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       r.triangles.insert(r.triangles.end(), t.bc0_triples.begin(), t.bc0_triples.end());
       std::vector<Triple>().swap(t.bc0_triples);
     } else {
-      load(t, grid_id[i], points, options, reloads);
+      load(t, grid_id[i], r.grid, points, options, reloads);
       const FlatDt3& dt = t.td.dt;
       for (TriangleId u = 0; u < dt.num_triangles(); ++u)
         if (!t.in_bc0.empty() && t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
@@ -402,13 +418,8 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       t = Tile{};
       continue;
     }
-    // The closure's lists keep their largest capacity when cleared: S alone passed through the
-    // inboxes (12 bytes a triangle, about 180 MB at 2·10^7 points).
     std::vector<bool>().swap(t.in_bc0);
     std::vector<bool>().swap(t.edge_done);
-    std::vector<TriangleId>().swap(t.work);
-    std::vector<Triple>().swap(t.inbox);
-    std::vector<Triple>().swap(t.outbox);
     unload(t);
   }
   if (r.triangles.size() != bc0_size) throw std::logic_error("tiled BC0: the tiles own other triangles than they closed");

@@ -176,7 +176,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], points, options, reloads);
+    load(t, grid_id[i], tile_of.grid, points, options, reloads);
     const FlatDt3& dt = t.td.dt;
     const TileView w = view_of(t, bc0);
     pieces[i] = w.pieces;
@@ -237,7 +237,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], points, options, reloads);
+    load(t, grid_id[i], tile_of.grid, points, options, reloads);
     const TileView w = view_of(t, bc0);
     for (const Request& q : to_owner[i]) {
       const CellId c = find_cell(t, q.cell, global_inf);
@@ -277,7 +277,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], points, options, reloads);
+    load(t, grid_id[i], tile_of.grid, points, options, reloads);
     const FlatDt3& dt = t.td.dt;
     const TileView w = view_of(t, bc0);
     std::vector<std::uint8_t> outside(dt.num_cells(), 0);
