@@ -34,6 +34,7 @@ add_executable(ishape_tests
   tiles/exact_sphere_test.cpp
   tiles/flight_budget_test.cpp
   tiles/memory_plan_test.cpp
+  tiles/packed_triangles_test.cpp
   tiles/point_index_test.cpp
   tiles/tiled_bc0_test.cpp
   tiles/tile_store_test.cpp)

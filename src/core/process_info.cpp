@@ -1,6 +1,9 @@
 #include "ishape/core/process_info.h"
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <fstream>
 
@@ -19,6 +22,12 @@ long status_kb(const char* key) {
 
 long peak_rss_bytes() { return status_kb("VmHWM:"); }
 long current_rss_bytes() { return status_kb("VmRSS:"); }
+
+void return_free_heap() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 std::string read_until_closed(int fd) {
   std::string text;

@@ -9,9 +9,6 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -20,6 +17,7 @@
 
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/canonical_hash.h"
+#include "ishape/core/process_info.h"
 #include "ishape/core/union_find.h"
 #include "ishape/tiles/flight_budget.h"
 #include "ishape/tiles/tile_delaunay.h"
@@ -207,11 +205,9 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // Seconds per phase, for the report.
   auto phase_start = std::chrono::steady_clock::now();
   auto end_phase = [&](const char* name, const char* next) {
-#ifdef __GLIBC__
     // What the phase freed goes back to the system: glibc keeps freed heap memory for reuse, and
     // the next phase's arrays have other sizes (docs/tiles.md, "Memory of a tiled run").
-    malloc_trim(0);
-#endif
+    return_free_heap();
     const auto now = std::chrono::steady_clock::now();
     r.phase_seconds.push_back({name, std::chrono::duration<double>(now - phase_start).count()});
     phase_start = now;

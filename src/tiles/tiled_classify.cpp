@@ -18,39 +18,16 @@
 #include <algorithm>
 #include <mutex>
 
+#include "ishape/core/process_info.h"
 #include "ishape/core/small_counts.h"
 #include "ishape/core/union_find.h"
+#include "packed_triangles.h"
 #include "tile_state.h"
 
 namespace ishape::tiles_internal {
 
 namespace {
 using Quad = std::array<VertexId, 4>;
-
-// BC0 triangles (sorted triples) for lookups by triple: the sorted list is cut into the runs of
-// 16 consecutive smallest vertices, and a lookup searches its run (an offset per vertex was 4
-// bytes a point, 80 MB at 2·10^7; a run holds about 37 triangles).
-class Bc0Index {
- public:
-  Bc0Index(const std::vector<Triple>& triangles, std::size_t vertices)
-      : triangles_(triangles), begin_((vertices >> kShift) + 2, 0) {
-    for (const Triple& t : triangles) ++begin_[(t[0] >> kShift) + 1];
-    for (std::size_t b = 0; b + 1 < begin_.size(); ++b) begin_[b + 1] += begin_[b];
-  }
-  // The index of `g` in the sorted list, or kNone.
-  std::uint32_t find(const Triple& g) const {
-    const std::size_t b = g[0] >> kShift;
-    if (b + 1 >= begin_.size()) return kNone;
-    const auto first = triangles_.begin() + begin_[b], last = triangles_.begin() + begin_[b + 1];
-    const auto it = std::lower_bound(first, last, g);
-    return it != last && *it == g ? std::uint32_t(it - triangles_.begin()) : kNone;
-  }
-
- private:
-  static constexpr int kShift = 4;
-  const std::vector<Triple>& triangles_;
-  std::vector<std::uint32_t> begin_;
-};
 
 struct Request {  // is this cell outside? (asked of its owner)
   Quad cell;      // global ids, sorted (the infinite vertex, points.size(), last)
@@ -94,7 +71,7 @@ Quad global_quad(const Tile& t, CellId c, VertexId global_inf) {
 
 // Recomputed in each pass that needs it (three linear passes over the tile) rather than kept
 // between them: kept, it would be 5 bytes per local cell of every tile for the whole step.
-TileView view_of(const Tile& t, const Bc0Index& bc0) {
+TileView view_of(const Tile& t, const PackedTriangles& bc0) {
   const FlatDt3& dt = t.td.dt;
   TileView w;
   std::vector<std::uint8_t> needed(dt.num_cells());
@@ -161,7 +138,9 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
                     std::atomic<std::size_t>& reloads, TiledBc0& r) {
   const std::size_t nt = tiles.size();
   const VertexId global_inf = VertexId(points.size());
-  const Bc0Index bc0(r.triangles, points.size());
+  // BC0 packed while the tiles run (packed_triangles.h), unpacked into the result at the end.
+  PackedTriangles bc0(std::move(r.triangles), points.size());
+  r.triangles = {};
   int in_flight = tbb::this_task_arena::max_concurrency();
   if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
   tbb::task_arena arena(in_flight);
@@ -254,7 +233,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
 
   // 3: each tile classifies its part; what it owns goes into the result.
   Bc0Classification& cl = r.classes;
-  cl.triangle_deflated.assign(r.triangles.size(), 0);
+  cl.triangle_deflated.assign(bc0.size(), 0);
   SmallCounts umbrellas(points.size()), outside_groups(points.size());
   struct Owned {
     std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
@@ -345,6 +324,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     const std::lock_guard<std::mutex> lock(components_mutex);
     for (const auto& p : deflated_pairs) deflated.unite(p[0], p[1]), involved[p[0]] = involved[p[1]] = true;
   });
+  return_free_heap();  // the tiles' heap, before the whole-input arrays below
   cl.umbrellas = umbrellas.widen();
 
   // Counts and components.
@@ -378,6 +358,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       if (links[k][0] == links[k - 1][0]) closed.unite(links[k][1], links[k - 1][1]);
     for (std::uint32_t c = 0; c < closed_base[nt]; ++c) cl.closed_components += closed.find(c) == c;
   }
+  r.triangles = bc0.unpack();
 }
 
 }  // namespace ishape::tiles_internal
