@@ -33,7 +33,6 @@ struct Tile {
   // Their global triples, as the closure finds them, when the gathering would otherwise read the
   // triangulation back only to list them (TiledBc0 without keep_cells).
   std::vector<Triple> bc0_triples;
-  std::size_t triangles = 0, edges = 0;  // of td.dt
   // Per local triangle, per local edge: bits, they live across the closure; allocated when it
   // first reaches the tile (held for every tile through the triangulations, they were 137 MB at
   // 2·10^7 points, beside the k-d tree).

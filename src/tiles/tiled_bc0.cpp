@@ -265,7 +265,6 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     t.held = t.td.global.size();
     t.candidates = candidates[i].size();
     if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
-    t.triangles = dt.num_triangles(), t.edges = dt.num_edges();
     if (options.store) {  // keep the triangulation while the budget allows
       const std::size_t bytes = bytes_of(dt);
       std::size_t was = kept_bytes.load();
@@ -339,7 +338,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       if (budget) claim.emplace(*budget, held_bytes(t.held));
       load(t, grid_id[i], r.grid, points, options, reloads);
       const FlatDt3& dt = t.td.dt;
-      if (t.in_bc0.empty()) t.in_bc0.assign(t.triangles, false), t.edge_done.assign(t.edges, false);
+      if (t.in_bc0.empty()) t.in_bc0.assign(dt.num_triangles(), false), t.edge_done.assign(dt.num_edges(), false);
       for (const Triple& g : t.inbox) {
         const TriangleId u = find_triangle(t, g);
         if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);

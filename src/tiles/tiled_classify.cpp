@@ -114,6 +114,23 @@ TileView view_of(const Tile& t, const PackedTriangles& bc0) {
   return w;
 }
 
+// Every tile's (key, local id) pairs as one list sorted by key, the ids made global by the tiles'
+// bases (base[i]: the first global id of tile i); the tiles' lists are freed on the way.
+template <class Key>
+std::vector<std::pair<Key, std::uint32_t>> in_key_order(std::vector<std::vector<std::pair<Key, std::uint32_t>>>& lists,
+                                                        const std::vector<std::uint32_t>& base) {
+  std::vector<std::pair<Key, std::uint32_t>> all;
+  std::size_t total = 0;
+  for (const auto& list : lists) total += list.size();
+  all.reserve(total);
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    for (const auto& [key, id] : lists[i]) all.push_back({key, base[i] + id});
+    std::vector<std::pair<Key, std::uint32_t>>().swap(lists[i]);
+  }
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
 // The local cell with these global vertices (a cell the tile owns, so present).
 CellId find_cell(const Tile& t, const Quad& g, VertexId global_inf) {
   const FlatDt3& dt = t.td.dt;
@@ -184,15 +201,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   for (std::size_t i = 0; i < nt; ++i) base[i + 1] = base[i] + pieces[i];
   UnionFind outside_sets(base[nt]);
   {
-    std::vector<std::pair<Triple, std::uint32_t>> all;
-    std::size_t total = 0;
-    for (const auto& list : shared) total += list.size();
-    all.reserve(total);
-    for (std::size_t i = 0; i < nt; ++i) {
-      for (const auto& [f, p] : shared[i]) all.push_back({f, base[i] + p});
-      std::vector<std::pair<Triple, std::uint32_t>>().swap(shared[i]);
-    }
-    std::sort(all.begin(), all.end());
+    const auto all = in_key_order(shared, base);
     for (std::size_t k = 0; k < all.size(); k += 2) {
       if (k + 1 >= all.size() || all[k + 1].first != all[k].first || (k + 2 < all.size() && all[k + 2].first == all[k].first))
         throw std::logic_error("tiled classification: a facet between tiles is not listed by exactly two");
@@ -248,7 +257,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   //    the order of the unions; `involved` marks the vertices of deflated triangles and edges,
   //    deflated vertices are added at the end).
   std::vector<std::uint32_t> closed_pieces(nt, 0);
-  std::vector<std::vector<std::array<std::uint32_t, 2>>> closed_links(nt);  // (BC0 index, local component)
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> closed_links(nt);  // (BC0 index, local component)
   CompactSets deflated(points.size());
   std::vector<bool> involved(points.size(), false);
   std::mutex components_mutex;
@@ -344,18 +353,10 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   {  // CC
     std::vector<std::uint32_t> closed_base(nt + 1, 0);
     for (std::size_t i = 0; i < nt; ++i) closed_base[i + 1] = closed_base[i] + closed_pieces[i];
-    std::vector<std::array<std::uint32_t, 2>> links;
-    std::size_t total = 0;
-    for (const auto& list : closed_links) total += list.size();
-    links.reserve(total);
-    for (std::size_t i = 0; i < nt; ++i) {
-      for (const auto& [g, c] : closed_links[i]) links.push_back({g, closed_base[i] + c});
-      std::vector<std::array<std::uint32_t, 2>>().swap(closed_links[i]);
-    }
-    std::sort(links.begin(), links.end());
+    const auto links = in_key_order(closed_links, closed_base);
     CompactSets closed(closed_base[nt]);
     for (std::size_t k = 1; k < links.size(); ++k)
-      if (links[k][0] == links[k - 1][0]) closed.unite(links[k][1], links[k - 1][1]);
+      if (links[k].first == links[k - 1].first) closed.unite(links[k].second, links[k - 1].second);
     for (std::uint32_t c = 0; c < closed_base[nt]; ++c) cl.closed_components += closed.find(c) == c;
   }
   r.triangles = bc0.unpack();
