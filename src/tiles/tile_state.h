@@ -28,16 +28,19 @@ struct Tile {
   TileDelaunay td;
   bool kept = true;             // td stays in memory between the phases
   std::size_t held = 0;         // td.global.size()
-  std::size_t candidates = 0;   // its local Kruskal candidates (read back from the store)
+  std::size_t candidates = 0;   // its local Kruskal candidates
   std::size_t bc0_owned = 0;    // BC0 triangles it owns (closed so far)
-  // Their global triples, as the closure finds them, when the gathering would otherwise read the
-  // triangulation back only to list them (TiledBc0 without keep_cells).
+  // Its candidates and closure graph (tile_store.h), in memory without a store; with one, in the
+  // tile's closure file, read for the Kruskal and for each closure round (no triangulation is
+  // rebuilt for them), and dropped after.
+  TileClosure closure;
+  std::size_t closure_nodes = 0;
+  // The closure's state over `closure`: nodes in BC0, edges done, foreign triangles sent. Kept
+  // across the rounds (a few bits per owned point).
+  std::vector<bool> in_bc0, edge_done, sent;
+  // Its BC0 triangles (global triples), as the closure finds them: the gathering lists them.
   std::vector<Triple> bc0_triples;
-  // Per local triangle, per local edge: bits, they live across the closure; allocated when it
-  // first reaches the tile (held for every tile through the triangulations, they were 137 MB at
-  // 2·10^7 points, beside the k-d tree).
-  std::vector<bool> in_bc0, edge_done;
-  std::vector<TriangleId> work;
+  std::vector<std::uint32_t> work;
   std::vector<Triple> inbox, outbox;
 };
 
@@ -95,6 +98,9 @@ void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<cons
           const TilingOptions& options, std::atomic<std::size_t>& reloads);
 // Drops td again unless it is kept in memory.
 void unload(Tile& t);
+
+// The closure's part of a tile: its candidates are `spanning` (local triangle ids).
+TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spanning, std::uint32_t grid_tile);
 
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,

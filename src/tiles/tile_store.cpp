@@ -16,19 +16,20 @@ namespace ishape {
 static_assert(std::endian::native == std::endian::little, "tile files are written little-endian");
 
 namespace {
-constexpr char kMagic[8] = {'I', 'S', 'H', 'P', 'T', 'I', 'L', 'E'};
-constexpr std::uint32_t kVersion = 1;
+constexpr char kTileMagic[8] = {'I', 'S', 'H', 'P', 'T', 'I', 'L', 'E'};
+constexpr char kClosureMagic[8] = {'I', 'S', 'H', 'P', 'C', 'L', 'O', 'S'};
+// 2: the candidates moved from the triangulation's file to the closure's.
+constexpr std::uint32_t kVersion = 2;
 
 struct Header {
   char magic[8];
   std::uint32_t version, tile;
   std::uint64_t run_key;
-  std::uint64_t vertices, cells, candidates, reserved;
+  std::uint64_t counts[4];
   std::uint64_t payload_bytes, compressed_bytes, checksum;
 };
 static_assert(sizeof(Header) == 80);
 
-// The payload: global ids, owned flags, cells, candidates, rounds, initial halo.
 struct Writer {
   std::vector<char> bytes;
   template <class T>
@@ -45,6 +46,74 @@ struct Reader {  // over a payload whose size the header's counts were checked a
     p += n * sizeof(T);
   }
 };
+
+void write_file(const std::string& path, const char (&magic)[8], std::uint32_t tile, std::uint64_t run_key,
+                const std::array<std::uint64_t, 4>& counts, const std::vector<char>& payload) {
+  std::vector<char> packed(ZSTD_compressBound(payload.size()));
+  const std::size_t n = ZSTD_compress(packed.data(), packed.size(), payload.data(), payload.size(), 1);
+  if (ZSTD_isError(n)) throw OutputError(path + ": zstd: " + ZSTD_getErrorName(n));
+  Header h{};
+  std::memcpy(h.magic, magic, 8);
+  h.version = kVersion;
+  h.tile = tile;
+  h.run_key = run_key;
+  for (int k = 0; k < 4; ++k) h.counts[k] = counts[k];
+  h.payload_bytes = payload.size();
+  h.compressed_bytes = n;
+  h.checksum = checksum64(payload.data(), payload.size());
+  AtomicFile file(path);
+  file.write(reinterpret_cast<const char*>(&h), sizeof h);
+  file.write(packed.data(), n);
+  file.commit();
+}
+
+// A file's checked payload and counts; `size_of(counts)` is the payload size they imply.
+struct Payload {
+  TileStore::Status status = TileStore::Status::missing;
+  std::string problem;
+  std::array<std::uint64_t, 4> counts{};
+  std::vector<char> bytes;
+};
+template <class SizeOf>
+Payload read_file(const std::string& file, const char (&magic)[8], std::uint32_t tile, std::uint64_t run_key,
+                  SizeOf size_of) {
+  Payload out;
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) return out;  // missing
+  auto damaged = [&](const std::string& what) {
+    if (f) std::fclose(f);
+    out.status = TileStore::Status::damaged;
+    out.problem = file + ": " + what;
+    return std::move(out);
+  };
+  Header h;
+  if (std::fread(&h, sizeof h, 1, f) != 1) return damaged("truncated tile file (no complete header)");
+  if (std::memcmp(h.magic, magic, 8) != 0) return damaged("not an ishape tile file of this kind (bad magic)");
+  if (h.version != kVersion)
+    return damaged("tile file format version " + std::to_string(h.version) + ", expected " + std::to_string(kVersion));
+  if (h.tile != tile) return damaged("holds tile " + std::to_string(h.tile) + ", not tile " + std::to_string(tile));
+  if (h.run_key != run_key) return damaged("written by another run (other points or tiling)");
+  for (int k = 0; k < 4; ++k) out.counts[k] = h.counts[k];
+  // Counts beyond 2^40 cannot be a tile's (and would overflow the size below).
+  for (std::uint64_t c : out.counts)
+    if (c >> 40) return damaged("inconsistent header counts");
+  if (h.payload_bytes != size_of(out.counts) || h.compressed_bytes > ZSTD_compressBound(h.payload_bytes))
+    return damaged("inconsistent header counts");
+  std::vector<char> packed(h.compressed_bytes);
+  if (std::fread(packed.data(), 1, packed.size(), f) != packed.size()) return damaged("truncated tile file");
+  if (std::fgetc(f) != EOF) return damaged("trailing bytes after the compressed payload");
+  std::fclose(f);
+  f = nullptr;
+  out.bytes.resize(h.payload_bytes);
+  const std::size_t n = ZSTD_decompress(out.bytes.data(), out.bytes.size(), packed.data(), packed.size());
+  if (ZSTD_isError(n)) return damaged(std::string("corrupted payload (zstd: ") + ZSTD_getErrorName(n) + ")");
+  if (n != out.bytes.size()) return damaged("corrupted payload (wrong decompressed size)");
+  if (checksum64(out.bytes.data(), out.bytes.size()) != h.checksum) return damaged("corrupted payload (checksum mismatch)");
+  out.status = TileStore::Status::ok;
+  return out;
+}
+
+constexpr std::size_t kCandidateBytes = sizeof(double) + 3 * sizeof(VertexId);
 }  // namespace
 
 std::uint64_t checksum64(const void* data, std::size_t size) {
@@ -79,82 +148,88 @@ std::string TileStore::path(std::uint32_t tile) const {
   return dir_ + "/" + name;
 }
 
+std::string TileStore::closure_path(std::uint32_t tile) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "tile_%07u.isc", tile);
+  return dir_ + "/" + name;
+}
+
+// The triangulation's payload: global ids, owned flags, cells, rounds, initial halo.
 void TileStore::write(const TileRecord& r) const {
   Writer w;
   w.put(r.global.data(), r.global.size());
   w.put(r.owned.data(), r.owned.size());
   w.put(r.cells.data(), r.cells.size());
-  for (const auto& [len2, g] : r.candidates) w.put(&len2, 1), w.put(g.data(), 3);
   w.put(&r.rounds, 1);
   w.put(&r.initial_halo, 1);
-  std::vector<char> packed(ZSTD_compressBound(w.bytes.size()));
-  const std::size_t n = ZSTD_compress(packed.data(), packed.size(), w.bytes.data(), w.bytes.size(), 1);
-  if (ZSTD_isError(n)) throw OutputError(path(r.tile) + ": zstd: " + ZSTD_getErrorName(n));
-  Header h{};
-  std::memcpy(h.magic, kMagic, 8);
-  h.version = kVersion;
-  h.tile = r.tile;
-  h.run_key = run_key_;
-  h.vertices = r.global.size();
-  h.cells = r.cells.size();
-  h.candidates = r.candidates.size();
-  h.payload_bytes = w.bytes.size();
-  h.compressed_bytes = n;
-  h.checksum = checksum64(w.bytes.data(), w.bytes.size());
-  AtomicFile file(path(r.tile));
-  file.write(reinterpret_cast<const char*>(&h), sizeof h);
-  file.write(packed.data(), n);
-  file.commit();
+  write_file(path(r.tile), kTileMagic, r.tile, run_key_, {r.global.size(), r.cells.size(), 0, 0}, w.bytes);
 }
 
 TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   ReadResult out;
-  const std::string file = path(tile);
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (!f) return out;  // missing
-  auto damaged = [&](const std::string& what) {
-    if (f) std::fclose(f);
-    out.status = Status::damaged;
-    out.problem = file + ": " + what;
-    return out;
-  };
-  Header h;
-  if (std::fread(&h, sizeof h, 1, f) != 1) return damaged("truncated tile file (no complete header)");
-  if (std::memcmp(h.magic, kMagic, 8) != 0) return damaged("not an ishape tile file (bad magic)");
-  if (h.version != kVersion)
-    return damaged("tile file format version " + std::to_string(h.version) + ", expected " + std::to_string(kVersion));
-  if (h.tile != tile) return damaged("holds tile " + std::to_string(h.tile) + ", not tile " + std::to_string(tile));
-  if (h.run_key != run_key_) return damaged("written by another run (other points or tiling)");
-  const std::uint64_t expected = h.vertices * (sizeof(VertexId) + 1) + h.cells * sizeof(std::array<VertexId, 4>) +
-                                 h.candidates * (sizeof(double) + 3 * sizeof(VertexId)) + sizeof(std::int32_t) +
-                                 sizeof(double);
-  if (h.payload_bytes != expected || h.compressed_bytes > ZSTD_compressBound(h.payload_bytes))
-    return damaged("inconsistent header counts");
-  std::vector<char> packed(h.compressed_bytes);
-  if (std::fread(packed.data(), 1, packed.size(), f) != packed.size()) return damaged("truncated tile file");
-  if (std::fgetc(f) != EOF) return damaged("trailing bytes after the compressed payload");
-  std::fclose(f);
-  f = nullptr;
-  std::vector<char> bytes(h.payload_bytes);
-  const std::size_t n = ZSTD_decompress(bytes.data(), bytes.size(), packed.data(), packed.size());
-  if (ZSTD_isError(n)) return damaged(std::string("corrupted payload (zstd: ") + ZSTD_getErrorName(n) + ")");
-  if (n != bytes.size()) return damaged("corrupted payload (wrong decompressed size)");
-  if (checksum64(bytes.data(), bytes.size()) != h.checksum) return damaged("corrupted payload (checksum mismatch)");
+  Payload got = read_file(path(tile), kTileMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
+    return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1) + c[1] * sizeof(std::array<VertexId, 4>) +
+                                  sizeof(std::int32_t) + sizeof(double);
+  });
+  out.status = got.status;
+  out.problem = std::move(got.problem);
+  if (got.status != Status::ok) return out;
   TileRecord& r = out.record;
   r.tile = tile;
-  r.global.resize(h.vertices);
-  r.owned.resize(h.vertices);
-  r.cells.resize(h.cells);
-  r.candidates.resize(h.candidates);
-  Reader in{bytes.data()};
+  r.global.resize(got.counts[0]);
+  r.owned.resize(got.counts[0]);
+  r.cells.resize(got.counts[1]);
+  Reader in{got.bytes.data()};
   in.get(r.global.data(), r.global.size());
   in.get(r.owned.data(), r.owned.size());
   in.get(r.cells.data(), r.cells.size());
-  for (auto& [len2, g] : r.candidates) in.get(&len2, 1), in.get(g.data(), 3);
   in.get(&r.rounds, 1);
   in.get(&r.initial_halo, 1);
-  out.status = Status::ok;
   return out;
+}
+
+// The closure's payload: candidates, nodes, node edges, picks, foreign triangles.
+void TileStore::write(const TileClosure& c) const {
+  Writer w;
+  for (const auto& [len2, g] : c.candidates) w.put(&len2, 1), w.put(g.data(), 3);
+  w.put(c.nodes.data(), c.nodes.size());
+  w.put(c.node_edges.data(), c.node_edges.size());
+  w.put(c.picks.data(), c.picks.size());
+  w.put(c.foreign.data(), c.foreign.size());
+  write_file(closure_path(c.tile), kClosureMagic, c.tile, run_key_,
+             {c.candidates.size(), c.nodes.size(), c.picks.size(), c.foreign.size()}, w.bytes);
+}
+
+TileClosure TileStore::read_closure_or_throw(std::uint32_t tile) const {
+  const std::string file = closure_path(tile);
+  Payload got = read_file(file, kClosureMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
+    return c[0] * kCandidateBytes + c[1] * 24 + c[2] * 8 + c[3] * 12;
+  });
+  if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
+  if (got.status == Status::damaged) throw TileStoreError(got.problem);
+  TileClosure c;
+  c.tile = tile;
+  c.candidates.resize(got.counts[0]);
+  c.nodes.resize(got.counts[1]);
+  c.node_edges.resize(got.counts[1]);
+  c.picks.resize(got.counts[2]);
+  c.foreign.resize(got.counts[3]);
+  Reader in{got.bytes.data()};
+  for (auto& [len2, g] : c.candidates) in.get(&len2, 1), in.get(g.data(), 3);
+  in.get(c.nodes.data(), c.nodes.size());
+  in.get(c.node_edges.data(), c.node_edges.size());
+  in.get(c.picks.data(), c.picks.size());
+  in.get(c.foreign.data(), c.foreign.size());
+  // Intact by its checksum; the indices are checked too, so that a wrong file cannot reach memory
+  // out of bounds.
+  for (const auto& e : c.node_edges)
+    for (std::uint32_t x : e)
+      if (x >= c.picks.size()) throw TileStoreError(file + ": inconsistent closure table");
+  for (const auto& p : c.picks)
+    for (std::uint32_t x : p)
+      if (x != kNone && (x & TileClosure::kForeign ? (x & ~TileClosure::kForeign) >= c.foreign.size() : x >= c.nodes.size()))
+        throw TileStoreError(file + ": inconsistent closure table");
+  return c;
 }
 
 TileRecord TileStore::read_or_throw(std::uint32_t tile) const {
@@ -166,7 +241,7 @@ TileRecord TileStore::read_or_throw(std::uint32_t tile) const {
 
 void TileStore::remove_files(std::span<const std::uint32_t> tiles) const {
   std::error_code ec;
-  for (std::uint32_t t : tiles) std::filesystem::remove(path(t), ec);
+  for (std::uint32_t t : tiles) std::filesystem::remove(path(t), ec), std::filesystem::remove(closure_path(t), ec);
   if (std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
 }
 

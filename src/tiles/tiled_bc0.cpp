@@ -151,16 +151,19 @@ std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions
 
 namespace {
 // Takes a stored tile instead of computing it, if it holds exactly the tile's owned points.
-bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points,
-                 std::vector<std::pair<double, Triple>>& candidates) {
+bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points) {
   if (!holds_owned(rec, t.owned)) return false;
   t.td.global = std::move(rec.global);
   t.td.owned = std::move(rec.owned);
   t.td.rounds = rec.rounds;
   t.td.initial_halo = rec.initial_halo;
   t.td.dt = rebuild(points, t.td.global, std::move(rec.cells));
-  candidates = std::move(rec.candidates);
   return true;
+}
+
+// Bytes of a closure table in memory while a round walks it (for the flight budget).
+std::uint64_t closure_bytes(const Tile& t) {
+  return std::uint64_t(t.closure_nodes) * 40 + std::uint64_t(t.candidates) * 16;
 }
 }  // namespace
 
@@ -214,8 +217,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (next && options.phase_started) options.phase_started(next);
   };
 
-  // 1–2: certified triangulations and local Kruskal candidates, tile-parallel.
-  std::vector<std::vector<std::pair<double, Triple>>> candidates(tiles.size());
+  // 1–2: certified triangulations, local Kruskal candidates and closure tables, tile-parallel.
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
   std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
@@ -227,7 +229,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (options.store && options.resume) {
       TileStore::ReadResult got = options.store->read(grid_id[i]);
       if (claim && got.status == TileStore::Status::ok) claim->grow_to(held_bytes(got.record.global.size()));
-      if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points, candidates[i])) {
+      if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points)) {
         ++resumed, done = true;
       } else if (got.status != TileStore::Status::missing) {
         ++recomputed;
@@ -244,18 +246,12 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
       t.td = certified_tile_delaunay(points, point_index(), r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
                                      HaloRounds{}, before_round);
-      const FlatDt3& dt = t.td.dt;
-      std::vector<TriangleId> mine;
-      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-        if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
-      for (TriangleId u : spanning_triangles(dt, mine)) candidates[i].push_back({dt.tri_len2[u], global_triple(t, u)});
       if (options.store) {
         TileRecord rec;
         rec.tile = grid_id[i];
         rec.global = t.td.global;
         rec.owned = t.td.owned;
-        rec.cells = dt.cell_v;
-        rec.candidates = candidates[i];
+        rec.cells = t.td.dt.cell_v;
         rec.rounds = t.td.rounds;
         rec.initial_halo = t.td.initial_halo;
         options.store->write(rec);
@@ -263,8 +259,16 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     }
     const FlatDt3& dt = t.td.dt;
     t.held = t.td.global.size();
-    t.candidates = candidates[i].size();
-    if (options.store) std::vector<std::pair<double, Triple>>().swap(candidates[i]);  // read back for step 3
+    {  // the closure's part, from the triangulation (also of a resumed tile: it is cheap)
+      std::vector<TriangleId> mine;
+      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+        if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
+      TileClosure closure = closure_of(t.td, spanning_triangles(dt, mine), grid_id[i]);
+      t.candidates = closure.candidates.size();
+      t.closure_nodes = closure.nodes.size();
+      if (options.store) options.store->write(closure);
+      else t.closure = std::move(closure);
+    }
     if (options.store) {  // keep the triangulation while the budget allows
       const std::size_t bytes = bytes_of(dt);
       std::size_t was = kept_bytes.load();
@@ -287,25 +291,31 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
-  // With a store, the candidates were dropped as each tile was written (about 22 bytes a point
-  // for the whole phase) and are read back here, a block of tiles at a time.
+  // With a store, they are read back from the closure files, a block of tiles at a time.
   std::vector<std::pair<double, Triple>> all;
   std::size_t total = 0;
   for (const Tile& t : tiles) total += t.candidates;
   all.reserve(total);
   constexpr std::size_t kReadBlock = 64;
+  std::vector<std::vector<std::pair<double, Triple>>> candidates(kReadBlock);
   for (std::size_t first = 0; first < tiles.size(); first += kReadBlock) {
     const std::size_t last = std::min(tiles.size(), first + kReadBlock);
-    if (options.store)
-      arena.execute([&] {
-        tbb::parallel_for(first, last, [&](std::size_t i) {
-          candidates[i] = options.store->read_or_throw(grid_id[i]).candidates;
-          if (candidates[i].size() != tiles[i].candidates)
-            throw TileStoreError(options.store->path(grid_id[i]) + ": holds other candidates");
-        });
+    arena.execute([&] {
+      tbb::parallel_for(first, last, [&](std::size_t i) {
+        std::vector<std::pair<double, Triple>>& c = candidates[i - first];
+        if (!options.store) {
+          c.swap(tiles[i].closure.candidates);
+          return;
+        }
+        c = options.store->read_closure_or_throw(grid_id[i]).candidates;
+        if (c.size() != tiles[i].candidates)
+          throw TileStoreError(options.store->closure_path(grid_id[i]) + ": holds other candidates");
       });
-    for (std::size_t i = first; i < last; ++i)
-      all.insert(all.end(), candidates[i].begin(), candidates[i].end()), std::vector<std::pair<double, Triple>>().swap(candidates[i]);
+    });
+    for (std::size_t i = first; i < last; ++i) {
+      std::vector<std::pair<double, Triple>>& c = candidates[i - first];
+      all.insert(all.end(), c.begin(), c.end()), std::vector<std::pair<double, Triple>>().swap(c);
+    }
   }
   r.candidates = all.size();
   std::sort(all.begin(), all.end());
@@ -322,10 +332,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   std::vector<std::pair<double, Triple>>().swap(all);
 
   end_phase("kruskal", "closure");
-  // 4: closure rounds.
-  auto list_owned = [&](Tile& t, TriangleId u) {
-    if (!options.keep_cells) t.bc0_triples.push_back(global_triple(t, u));
-  };
+  // 4: closure rounds, over each tile's closure table (its triangulation is not needed).
   for (;;) {
     bool any = false;
     for (const Tile& t : tiles) any |= !t.inbox.empty();
@@ -335,36 +342,40 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       Tile& t = tiles[i];
       if (t.inbox.empty()) return;
       std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
-      if (budget) claim.emplace(*budget, held_bytes(t.held));
-      load(t, grid_id[i], r.grid, points, options, reloads);
-      const FlatDt3& dt = t.td.dt;
-      if (t.in_bc0.empty()) t.in_bc0.assign(dt.num_triangles(), false), t.edge_done.assign(dt.num_edges(), false);
+      if (budget) claim.emplace(*budget, closure_bytes(t));
+      if (options.store) {
+        t.closure = options.store->read_closure_or_throw(grid_id[i]);
+        if (t.closure.nodes.size() != t.closure_nodes)
+          throw TileStoreError(options.store->closure_path(grid_id[i]) + ": holds another closure table");
+      }
+      const TileClosure& c = t.closure;
+      if (t.in_bc0.empty())
+        t.in_bc0.assign(c.nodes.size(), false), t.edge_done.assign(c.picks.size(), false), t.sent.assign(c.foreign.size(), false);
+      auto reach = [&](std::uint32_t u) {
+        if (t.in_bc0[u]) return;
+        t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, t.bc0_triples.push_back(c.nodes[u]);
+      };
       for (const Triple& g : t.inbox) {
-        const TriangleId u = find_triangle(t, g);
-        if (!t.in_bc0[u]) t.in_bc0[u] = true, t.work.push_back(u), ++t.bc0_owned, list_owned(t, u);
+        const auto it = std::lower_bound(c.nodes.begin(), c.nodes.end(), g);
+        if (it == c.nodes.end() || *it != g) throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
+        reach(std::uint32_t(it - c.nodes.begin()));
       }
       t.inbox.clear();
       while (!t.work.empty()) {
-        const TriangleId u = t.work.back();
+        const std::uint32_t u = t.work.back();
         t.work.pop_back();
-        for (EdgeId e : dt.tri_e[u]) {
+        for (std::uint32_t e : c.node_edges[u]) {
           if (t.edge_done[e]) continue;
           t.edge_done[e] = true;
-          TriangleId b0 = kNone, b1 = kNone;
-          for (TriangleId w : dt.triangles_around(e)) {
-            if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
-            else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
-          }
-          for (TriangleId w : {b0, b1}) {
-            if (w == kNone || t.in_bc0[w]) continue;
-            t.in_bc0[w] = true;
-            if (t.td.owned[dt.tri_v[w][0]]) t.work.push_back(w), ++t.bc0_owned, list_owned(t, w);
-            else t.outbox.push_back(global_triple(t, w));
+          for (std::uint32_t w : c.picks[e]) {
+            if (w == kNone) continue;
+            if (!(w & TileClosure::kForeign)) reach(w);
+            else if (const std::uint32_t f = w & ~TileClosure::kForeign; !t.sent[f]) t.sent[f] = true, t.outbox.push_back(c.foreign[f]);
           }
         }
       }
       t.bc0_triples.shrink_to_fit();  // all tiles' lists are BC0 itself: not twice that
-      unload(t);
+      if (options.store) t.closure = TileClosure{};
     });
     for (Tile& t : tiles) {  // deliver in tile order
       r.messages += t.outbox.size();
@@ -375,13 +386,13 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
 
   // The closure's lists keep their largest capacity when cleared: S alone passed through the
   // inboxes (12 bytes a triangle, about 180 MB at 2·10^7 points). Dropped before the result is
-  // reserved (the gathering's peak at 2·10^7 held them, the tiles' lists and the result at once),
-  // except for the bits a gathering that reads the triangulations back still needs.
+  // reserved (the gathering's peak at 2·10^7 held them, the tiles' lists and the result at once).
   for (Tile& t : tiles) {
-    std::vector<TriangleId>().swap(t.work);
+    t.closure = TileClosure{};
+    std::vector<std::uint32_t>().swap(t.work);
     std::vector<Triple>().swap(t.inbox);
     std::vector<Triple>().swap(t.outbox);
-    if (!options.keep_cells) std::vector<bool>().swap(t.in_bc0), std::vector<bool>().swap(t.edge_done);
+    std::vector<bool>().swap(t.in_bc0), std::vector<bool>().swap(t.edge_done), std::vector<bool>().swap(t.sent);
   }
   end_phase("closure", "gathering");
   // The result, and every cell once (from the tile owning its smallest vertex). Reserved exactly:
@@ -391,14 +402,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   r.triangles.reserve(bc0_size);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     Tile& t = tiles[i];
-    if (!options.keep_cells) {  // listed by the closure: no read-back
-      r.triangles.insert(r.triangles.end(), t.bc0_triples.begin(), t.bc0_triples.end());
-      std::vector<Triple>().swap(t.bc0_triples);
-    } else {
+    r.triangles.insert(r.triangles.end(), t.bc0_triples.begin(), t.bc0_triples.end());
+    std::vector<Triple>().swap(t.bc0_triples);
+    if (options.keep_cells) {
       load(t, grid_id[i], r.grid, points, options, reloads);
       const FlatDt3& dt = t.td.dt;
-      for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-        if (!t.in_bc0.empty() && t.in_bc0[u] && t.td.owned[dt.tri_v[u][0]]) r.triangles.push_back(global_triple(t, u));
       const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
       for (CellId c = 0; c < dt.num_cells(); ++c) {
         const auto& v = dt.cell_v[c];
@@ -413,8 +421,6 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       t = Tile{};
       continue;
     }
-    std::vector<bool>().swap(t.in_bc0);
-    std::vector<bool>().swap(t.edge_done);
     unload(t);
   }
   if (r.triangles.size() != bc0_size) throw std::logic_error("tiled BC0: the tiles own other triangles than they closed");

@@ -241,9 +241,14 @@ TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   ASSERT_EQ(run("bc0 " + in + " -o " + kept + " -q --tile-size 0.34 --work-dir " + work + " --keep-work-dir").code, 0);
   EXPECT_EQ(slurp(one), slurp(kept));
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(work)) files.push_back(e.path().string());
+  std::size_t closure_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(work)) {
+    if (e.path().extension() == ".ist") files.push_back(e.path().string());
+    closure_files += e.path().extension() == ".isc";
+  }
   std::sort(files.begin(), files.end());
   ASSERT_EQ(files.size(), 27u);
+  EXPECT_EQ(closure_files, 27u);  // each tile's candidates and closure table beside its triangulation
   std::string bytes = slurp(files[3]);
   bytes[bytes.size() - 5] ^= 0x21;
   std::ofstream(files[3], std::ios::binary | std::ios::trunc) << bytes;

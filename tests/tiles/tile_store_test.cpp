@@ -21,7 +21,6 @@ TileRecord sample_record(std::uint32_t tile) {
   r.tile = tile;
   for (VertexId v = 0; v < 300; ++v) r.global.push_back(3 * v + 1), r.owned.push_back(v % 3 == 0);
   for (VertexId c = 0; c < 1000; ++c) r.cells.push_back({c % 300, (c + 1) % 300, (c + 7) % 300, 300});
-  for (VertexId k = 0; k < 50; ++k) r.candidates.push_back({0.25 * k, {k, k + 1, k + 2}});
   r.rounds = 3;
   r.initial_halo = 0.125;
   return r;
@@ -40,9 +39,18 @@ void expect_same(const TileRecord& a, const TileRecord& b) {
   EXPECT_EQ(a.global, b.global);
   EXPECT_EQ(a.owned, b.owned);
   EXPECT_EQ(a.cells, b.cells);
-  EXPECT_EQ(a.candidates, b.candidates);
   EXPECT_EQ(a.rounds, b.rounds);
   EXPECT_EQ(a.initial_halo, b.initial_halo);
+}
+
+TileClosure sample_closure(std::uint32_t tile) {
+  TileClosure c;
+  c.tile = tile;
+  for (VertexId k = 0; k < 50; ++k) c.candidates.push_back({0.25 * k, {k, k + 1, k + 2}});
+  for (VertexId k = 0; k < 40; ++k) c.nodes.push_back({k, k + 2, k + 5}), c.node_edges.push_back({k, k + 1, k + 2});
+  for (VertexId k = 0; k < 42; ++k) c.picks.push_back({k % 40, k % 3 ? kNone : TileClosure::kForeign | (k % 7)});
+  for (VertexId k = 0; k < 7; ++k) c.foreign.push_back({k + 100, k + 101, k + 102});
+  return c;
 }
 }  // namespace
 
@@ -95,6 +103,51 @@ TEST(TileStore, EveryDamageIsDetected) {
   EXPECT_NE(store.read(2).problem.find("not tile 2"), std::string::npos);
 }
 
+TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
+  const TileStore store(test::temp_dir("store_closure"), 42);
+  EXPECT_THROW(store.read_closure_or_throw(3), TileStoreError);  // missing
+  const TileClosure c = sample_closure(3);
+  store.write(c);
+  const TileClosure got = store.read_closure_or_throw(3);
+  EXPECT_EQ(got.tile, 3u);
+  EXPECT_EQ(got.candidates, c.candidates);
+  EXPECT_EQ(got.nodes, c.nodes);
+  EXPECT_EQ(got.node_edges, c.node_edges);
+  EXPECT_EQ(got.picks, c.picks);
+  EXPECT_EQ(got.foreign, c.foreign);
+  // Its own kind of file: neither kind is read as the other.
+  std::filesystem::copy_file(store.closure_path(3), store.path(3));
+  EXPECT_NE(store.read(3).problem.find("bad magic"), std::string::npos);
+  const std::string path = store.closure_path(3), good = read_all(path);
+  auto problem = [&] {
+    try {
+      store.read_closure_or_throw(3);
+    } catch (const TileStoreError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string bad = good;
+  bad[bad.size() / 2] = char(bad[bad.size() / 2] ^ 0x21);
+  write_all(path, bad);
+  EXPECT_NE(problem().find("corrupted"), std::string::npos);
+  write_all(path, good.substr(0, good.size() - 2));
+  EXPECT_NE(problem().find("truncated"), std::string::npos);
+  // Intact files whose indices point outside the table.
+  TileClosure wrong = sample_closure(3);
+  wrong.picks[5][0] = 40;
+  store.write(wrong);
+  EXPECT_NE(problem().find("inconsistent closure table"), std::string::npos);
+  wrong = sample_closure(3);
+  wrong.picks[6][1] = TileClosure::kForeign | 7;
+  store.write(wrong);
+  EXPECT_NE(problem().find("inconsistent closure table"), std::string::npos);
+  wrong = sample_closure(3);
+  wrong.node_edges[0][2] = 42;
+  store.write(wrong);
+  EXPECT_NE(problem().find("inconsistent closure table"), std::string::npos);
+}
+
 TEST(TileStore, CannotCreateTheWorkDirectory) {
   const std::string file = test::temp_dir("store_blocked") + "/plain_file";
   write_all(file, "x");
@@ -120,11 +173,12 @@ TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
   const TiledBc0 stored = tiled_local_bc0(points, o);
   EXPECT_EQ(stored.triangles, ref.triangles);
   EXPECT_EQ(stored.cells, ref.cells);
-  EXPECT_GT(stored.reloads, ref.tiles);
+  EXPECT_EQ(stored.reloads, ref.tiles);  // the gathering of the cells only: the closure reads its tables
 
   // Damage two files, remove one: --resume recomputes those and reuses the rest.
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files.push_back(e.path().string());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".ist") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   ASSERT_EQ(files.size(), ref.tiles);
   std::string bytes = read_all(files[0]);

@@ -13,20 +13,39 @@
 namespace ishape {
 
 // What one tile computes, as the store keeps it: its certified triangulation (local vertex ids,
-// the local infinite vertex = global.size()) and its local Kruskal candidates (global ids).
+// the local infinite vertex = global.size()).
 struct TileRecord {
   std::uint32_t tile = 0;                                         // index in the tile grid
   std::vector<VertexId> global;                                   // local -> global id, ascending
   std::vector<std::uint8_t> owned;                                // per local vertex
   std::vector<std::array<VertexId, 4>> cells;                     // canonical order (FlatDt3::cell_v)
-  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates;  // (λ², global triple)
   std::int32_t rounds = 0;
   double initial_halo = 0;
 };
 
-// Per-tile files in a work directory (DESIGN.md §4): `tile_<index>.ist`, each a 80-byte header
-// (magic "ISHPTILE", format version, tile index, the run's key, the four counts, payload and
-// compressed sizes, a checksum of the payload) and the payload compressed with zstd. Files are
+// What the global Kruskal and the closure rounds need of a tile, taken from its triangulation
+// once, so that they never rebuild it: its local Kruskal candidates, and the closure's graph over
+// the triangles it owns that may join BC0 (its nodes: the candidates, and every owned triangle
+// that is one of the two smallest-key triangles around one of its edges). Each node lists its
+// three edges, each edge the two smallest-key triangles of its exact star: a node, a triangle
+// another tile owns (`foreign`, sent there when reached), or none. Global ids throughout.
+struct TileClosure {
+  static constexpr std::uint32_t kForeign = 1u << 31;  // a pick with this bit indexes `foreign`
+  std::uint32_t tile = 0;
+  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates;  // (λ², global triple)
+  std::vector<std::array<VertexId, 3>> nodes;                          // ascending
+  std::vector<std::array<std::uint32_t, 3>> node_edges;                // per node, into `picks`
+  std::vector<std::array<std::uint32_t, 2>> picks;                     // per edge: node, kForeign | i, or kNone
+  std::vector<std::array<VertexId, 3>> foreign;                        // ascending
+  std::size_t bytes() const {
+    return candidates.size() * 16 + nodes.size() * 24 + picks.size() * 8 + foreign.size() * 12;
+  }
+};
+
+// Per-tile files in a work directory (DESIGN.md §4): `tile_<index>.ist` (the triangulation) and
+// `tile_<index>.isc` (the closure's part), each a 80-byte header (magic "ISHPTILE" or "ISHPCLOS",
+// format version, tile index, the run's key, four counts, payload and compressed sizes, a
+// checksum of the payload) and the payload compressed with zstd. Files are
 // written to a temporary name and renamed, so a file that exists is complete unless damaged
 // afterwards; reading checks everything and never returns a damaged record.
 //
@@ -38,6 +57,7 @@ class TileStore {
 
   const std::string& dir() const { return dir_; }
   std::string path(std::uint32_t tile) const;
+  std::string closure_path(std::uint32_t tile) const;
 
   // Throws OutputError naming the file (disk full, no permission).
   void write(const TileRecord& record) const;
@@ -52,7 +72,11 @@ class TileStore {
   // The record, or TileStoreError with the problem (a file this run wrote must be intact).
   TileRecord read_or_throw(std::uint32_t tile) const;
 
-  // Removes these tiles' files, and the directory if it is then empty.
+  // The closure's part, likewise (a pick out of range is damage too).
+  void write(const TileClosure& closure) const;
+  TileClosure read_closure_or_throw(std::uint32_t tile) const;
+
+  // Removes these tiles' files (both kinds), and the directory if it is then empty.
   void remove_files(std::span<const std::uint32_t> tiles) const;
 
  private:
