@@ -41,6 +41,8 @@ struct Tile {
   // Its BC0 triangles (global triples), as the closure finds them: the gathering lists them.
   std::vector<Triple> bc0_triples;
   std::vector<std::uint32_t> work;
+  // The classification's pieces per local cell, between its first two passes (without a store).
+  std::vector<std::uint32_t> cell_piece;
   std::vector<Triple> inbox, outbox;
 };
 
@@ -56,20 +58,6 @@ struct OwnerOf {
 inline Triple global_triple(const Tile& t, TriangleId u) {
   const auto& v = t.td.dt.tri_v[u];
   return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
-}
-
-// The local id of a triangle the tile owns (its star is exact there, so it is present).
-inline TriangleId find_triangle(const Tile& t, const Triple& g) {
-  const auto& ids = t.td.global;
-  std::array<VertexId, 3> l;
-  for (int k = 0; k < 3; ++k) {
-    const auto it = std::lower_bound(ids.begin(), ids.end(), g[k]);
-    if (it == ids.end() || *it != g[k]) throw std::logic_error("tiled BC0: a triangle's vertex is missing in its tile");
-    l[k] = VertexId(it - ids.begin());
-  }
-  const TriangleId u = ishape::find_triangle(t.td.dt, l);
-  if (u == kNone) throw std::logic_error("tiled BC0: a triangle is missing in the tile that owns it");
-  return u;
 }
 
 // Runs f(i) for every tile index on the arena's threads, one tile a task, each isolated: a thread

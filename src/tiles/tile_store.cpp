@@ -18,6 +18,7 @@ static_assert(std::endian::native == std::endian::little, "tile files are writte
 namespace {
 constexpr char kTileMagic[8] = {'I', 'S', 'H', 'P', 'T', 'I', 'L', 'E'};
 constexpr char kClosureMagic[8] = {'I', 'S', 'H', 'P', 'C', 'L', 'O', 'S'};
+constexpr char kPiecesMagic[8] = {'I', 'S', 'H', 'P', 'P', 'I', 'E', 'C'};
 // 2: the candidates moved from the triangulation's file to the closure's.
 constexpr std::uint32_t kVersion = 2;
 
@@ -154,6 +155,31 @@ std::string TileStore::closure_path(std::uint32_t tile) const {
   return dir_ + "/" + name;
 }
 
+std::string TileStore::pieces_path(std::uint32_t tile) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "tile_%07u.isp", tile);
+  return dir_ + "/" + name;
+}
+
+void TileStore::write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const {
+  Writer w;
+  w.put(pieces.data(), pieces.size());
+  write_file(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), 0, 0, 0}, w.bytes);
+}
+
+std::vector<std::uint32_t> TileStore::read_pieces_or_throw(std::uint32_t tile, std::size_t count) const {
+  const std::string file = pieces_path(tile);
+  Payload got = read_file(file, kPiecesMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
+    return c[1] || c[2] || c[3] ? 0 : c[0] * sizeof(std::uint32_t);
+  });
+  if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
+  if (got.status == Status::damaged) throw TileStoreError(got.problem);
+  if (got.counts[0] != count) throw TileStoreError(file + ": holds another tile's cells");
+  std::vector<std::uint32_t> pieces(count);
+  Reader{got.bytes.data()}.get(pieces.data(), count);
+  return pieces;
+}
+
 // The triangulation's payload: global ids, owned flags, cells, rounds, initial halo.
 void TileStore::write(const TileRecord& r) const {
   Writer w;
@@ -241,7 +267,8 @@ TileRecord TileStore::read_or_throw(std::uint32_t tile) const {
 
 void TileStore::remove_files(std::span<const std::uint32_t> tiles) const {
   std::error_code ec;
-  for (std::uint32_t t : tiles) std::filesystem::remove(path(t), ec), std::filesystem::remove(closure_path(t), ec);
+  for (std::uint32_t t : tiles) std::filesystem::remove(path(t), ec), std::filesystem::remove(closure_path(t), ec),
+                                   std::filesystem::remove(pieces_path(t), ec);
   if (std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
 }
 

@@ -16,6 +16,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <mutex>
 
 #include "ishape/core/process_info.h"
@@ -131,21 +132,21 @@ std::vector<std::pair<Key, std::uint32_t>> in_key_order(std::vector<std::vector<
   return all;
 }
 
-// The local cell with these global vertices (a cell the tile owns, so present).
-CellId find_cell(const Tile& t, const Quad& g, VertexId global_inf) {
-  const FlatDt3& dt = t.td.dt;
-  Triple first{g[0], g[1], g[2]};  // finite: the infinite vertex sorts last
-  const TriangleId u = find_triangle(t, first);
-  Quad want;
-  for (int k = 0; k < 4; ++k)
-    want[k] = g[k] == global_inf ? dt.infinite_vertex()
-                                 : VertexId(std::lower_bound(t.td.global.begin(), t.td.global.end(), g[k]) - t.td.global.begin());
-  for (CellId c : dt.tri_c[u]) {
-    Quad v = dt.cell_v[c];
-    std::sort(v.begin(), v.end());
-    if (v == want) return c;
+// The index of the cell with these global vertices (sorted; a cell the tile owns, so present) in
+// a tile's cells: they are in canonical order (FlatDt3, sorted by their sorted vertex tuples), so
+// this is a binary search, and a tile's triangulation need not be rebuilt to answer.
+CellId find_cell(const std::vector<Quad>& cells, const std::vector<VertexId>& global, const Quad& g, VertexId global_inf) {
+  auto missing = [] { return std::logic_error("tiled classification: a cell is missing in the tile that owns it"); };
+  Quad want;  // local ids, sorted as g is (the infinite vertex, global.size() in the tile, last)
+  for (int k = 0; k < 4; ++k) {
+    const auto it = std::lower_bound(global.begin(), global.end(), g[k]);
+    if (g[k] != global_inf && (it == global.end() || *it != g[k])) throw missing();
+    want[k] = VertexId(it - global.begin());
   }
-  throw std::logic_error("tiled classification: a cell is missing in the tile that owns it");
+  auto sorted = [](const Quad& v) { return v[2] > v[3] ? Quad{v[0], v[1], v[3], v[2]} : v; };
+  const auto c = std::lower_bound(cells.begin(), cells.end(), want, [&](const Quad& a, const Quad& b) { return sorted(a) < b; });
+  if (c == cells.end() || sorted(*c) != want) throw missing();
+  return CellId(c - cells.begin());
 }
 }  // namespace
 
@@ -164,6 +165,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
 
 
   // 1: pieces, the facets shared with other tiles' cells, and the questions for their owners.
+  // Each tile's pieces per cell are kept for step 2 (in its pieces file with a store), so that
+  // answering needs only its cells, not its triangulation rebuilt.
   std::vector<std::uint32_t> pieces(nt);
   std::vector<std::vector<std::pair<Triple, std::uint32_t>>> shared(nt);  // (facet, local piece)
   std::vector<std::vector<std::uint32_t>> infinite(nt);                   // local pieces
@@ -174,7 +177,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], tile_of.grid, points, options, reloads);
     const FlatDt3& dt = t.td.dt;
-    const TileView w = view_of(t, bc0);
+    TileView w = view_of(t, bc0);
     pieces[i] = w.pieces;
     for (CellId c = 0; c < dt.num_cells(); ++c) {
       if (w.piece[c] == kNone) {
@@ -195,6 +198,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
         shared[i].push_back({f, w.piece[c]});
       }
     }
+    if (options.store) options.store->write_pieces(grid_id[i], w.piece);
+    else t.cell_piece = std::move(w.piece);
     unload(t);
   });
   std::vector<std::uint32_t> base(nt + 1, 0);
@@ -221,18 +226,32 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order
   for_each_tile(arena, nt, [&](std::size_t i) {
-    if (to_owner[i].empty()) return;
     Tile& t = tiles[i];
+    std::vector<std::uint32_t> piece;
+    piece.swap(t.cell_piece);
+    if (to_owner[i].empty()) return;
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
-    if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], tile_of.grid, points, options, reloads);
-    const TileView w = view_of(t, bc0);
-    for (const Request& q : to_owner[i]) {
-      const CellId c = find_cell(t, q.cell, global_inf);
-      answers[i].push_back({q.from_cell, piece_outside(i, w.piece[c])});
+    // Its cells, ids and pieces: about 6.5 cells a held point, 20 bytes each.
+    if (budget) claim.emplace(*budget, std::uint64_t(t.held) * 140);
+    TileRecord rec;
+    const std::vector<Quad>* cells = &t.td.dt.cell_v;
+    const std::vector<VertexId>* global = &t.td.global;
+    if (t.td.dt.num_cells() == 0) {  // not kept: its cells from the store, as they are
+      rec = options.store->read_or_throw(grid_id[i]);
+      if (rec.global.size() != t.held) throw TileStoreError(options.store->path(grid_id[i]) + ": holds another tile's points");
+      cells = &rec.cells, global = &rec.global;
     }
-    unload(t);
+    if (options.store) piece = options.store->read_pieces_or_throw(grid_id[i], cells->size());
+    for (const Request& q : to_owner[i]) {
+      const std::uint32_t p = piece[find_cell(*cells, *global, q.cell, global_inf)];
+      if (p == kNone) throw std::logic_error("tiled classification: a question reached a tile that does not own its cell");
+      answers[i].push_back({q.from_cell, piece_outside(i, p)});
+    }
   });
+  if (options.store) {
+    std::error_code ec;
+    for (std::uint32_t g : grid_id) std::filesystem::remove(options.store->pieces_path(g), ec);
+  }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> told(nt);  // per asking tile
   for (std::size_t i = 0; i < nt; ++i) {
     for (std::size_t k = 0; k < to_owner[i].size(); ++k) told[to_owner[i][k].from_tile].push_back(answers[i][k]);

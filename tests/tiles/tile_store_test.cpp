@@ -148,6 +148,22 @@ TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
   EXPECT_NE(problem().find("inconsistent closure table"), std::string::npos);
 }
 
+TEST(TileStore, PiecesRoundTripAndCount) {
+  const TileStore store(test::temp_dir("store_pieces"), 42);
+  EXPECT_THROW(store.read_pieces_or_throw(4, 3), TileStoreError);  // missing
+  const std::vector<std::uint32_t> pieces{7, kNone, 0, 3, kNone};
+  store.write_pieces(4, pieces);
+  EXPECT_EQ(store.read_pieces_or_throw(4, pieces.size()), pieces);
+  try {
+    store.read_pieces_or_throw(4, 6);
+    ADD_FAILURE() << "a pieces file of another tile's cells was read";
+  } catch (const TileStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(store.pieces_path(4)), std::string::npos) << e.what();
+  }
+  store.remove_files(std::vector<std::uint32_t>{4});
+  EXPECT_FALSE(std::filesystem::exists(store.pieces_path(4)));
+}
+
 TEST(TileStore, CannotCreateTheWorkDirectory) {
   const std::string file = test::temp_dir("store_blocked") + "/plain_file";
   write_all(file, "x");

@@ -43,7 +43,8 @@ struct TileClosure {
 };
 
 // Per-tile files in a work directory (DESIGN.md §4): `tile_<index>.ist` (the triangulation) and
-// `tile_<index>.isc` (the closure's part), each a 80-byte header (magic "ISHPTILE" or "ISHPCLOS",
+// `tile_<index>.isc` (the closure's part), and while the classification runs `tile_<index>.isp`
+// (its cells' pieces), each a 80-byte header (magic "ISHPTILE", "ISHPCLOS" or "ISHPPIEC",
 // format version, tile index, the run's key, four counts, payload and compressed sizes, a
 // checksum of the payload) and the payload compressed with zstd. Files are
 // written to a temporary name and renamed, so a file that exists is complete unless damaged
@@ -58,6 +59,7 @@ class TileStore {
   const std::string& dir() const { return dir_; }
   std::string path(std::uint32_t tile) const;
   std::string closure_path(std::uint32_t tile) const;
+  std::string pieces_path(std::uint32_t tile) const;
 
   // Throws OutputError naming the file (disk full, no permission).
   void write(const TileRecord& record) const;
@@ -75,6 +77,11 @@ class TileStore {
   // The closure's part, likewise (a pick out of range is damage too).
   void write(const TileClosure& closure) const;
   TileClosure read_closure_or_throw(std::uint32_t tile) const;
+
+  // A value per cell of the tile's triangulation (the classification's pieces), likewise; reading
+  // checks that there are `count` of them.
+  void write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const;
+  std::vector<std::uint32_t> read_pieces_or_throw(std::uint32_t tile, std::size_t count) const;
 
   // Removes these tiles' files (both kinds), and the directory if it is then empty.
   void remove_files(std::span<const std::uint32_t> tiles) const;
