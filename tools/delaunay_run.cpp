@@ -162,7 +162,9 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"kruskal_candidates", tiled.candidates},
                 {"closure_rounds", tiled.closure_rounds},
                 {"closure_messages", tiled.messages},
-                {"closure_work_relative_to_one_tile", 1.0}};
+                {"closure_edge_scans", tiled.closure_edge_scans},
+                {"closure_work_relative_to_one_tile",
+                 tiled.bc0_edges ? double(tiled.closure_edge_scans) / double(tiled.bc0_edges) : 1.0}};
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& [name, s] : tiled.phase_seconds) phases[name] = s;
   run.tiling["phase_seconds"] = phases;

@@ -38,6 +38,7 @@ struct Tile {
   // The closure's state over `closure`: nodes in BC0, edges done, foreign triangles sent. Kept
   // across the rounds (a few bits per owned point).
   std::vector<bool> in_bc0, edge_done, sent;
+  std::size_t edge_scans = 0;  // edges whose picks the closure took
   // Its BC0 triangles (global triples), as the closure finds them: the gathering lists them.
   std::vector<Triple> bc0_triples;
   std::vector<std::uint32_t> work;

@@ -366,7 +366,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         t.work.pop_back();
         for (std::uint32_t e : c.node_edges[u]) {
           if (t.edge_done[e]) continue;
-          t.edge_done[e] = true;
+          t.edge_done[e] = true, ++t.edge_scans;
           for (std::uint32_t w : c.picks[e]) {
             if (w == kNone) continue;
             if (!(w & TileClosure::kForeign)) reach(w);
@@ -388,6 +388,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // inboxes (12 bytes a triangle, about 180 MB at 2·10^7 points). Dropped before the result is
   // reserved (the gathering's peak at 2·10^7 held them, the tiles' lists and the result at once).
   for (Tile& t : tiles) {
+    r.closure_edge_scans += t.edge_scans;
     t.closure = TileClosure{};
     std::vector<std::uint32_t>().swap(t.work);
     std::vector<Triple>().swap(t.inbox);
@@ -425,6 +426,13 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   }
   if (r.triangles.size() != bc0_size) throw std::logic_error("tiled BC0: the tiles own other triangles than they closed");
   std::sort(r.triangles.begin(), r.triangles.end());
+  if (!options.classify) {  // (the classification counts them tile by tile, in less memory)
+    std::vector<std::array<VertexId, 2>> edges;
+    edges.reserve(3 * r.triangles.size());
+    for (const Triple& g : r.triangles) edges.push_back({g[0], g[1]}), edges.push_back({g[0], g[2]}), edges.push_back({g[1], g[2]});
+    std::sort(edges.begin(), edges.end());
+    r.bc0_edges = std::size_t(std::unique(edges.begin(), edges.end()) - edges.begin());
+  }
   end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
   if (options.classify) {

@@ -264,7 +264,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   cl.triangle_deflated.assign(bc0.size(), 0);
   SmallCounts umbrellas(points.size()), outside_groups(points.size());
   struct Owned {
-    std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0;
+    std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0, bc0_edges = 0;
   };
   std::vector<Owned> owned(nt);
   // The components, without a set per BC0 triangle (4 bytes each, 170 MB at 2·10^7 points):
@@ -328,13 +328,16 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       ++o.edges;
       if (local.edge_deflated[e]) ++o.deflated_edges, deflated_pairs.push_back({t.td.global[ev[0]], t.td.global[ev[1]]});
       std::uint32_t first = kNone;
+      bool in_bc0 = false;
       for (TriangleId u : dt.triangles_around(e)) {
         const std::uint32_t k = index_of[u];
+        in_bc0 |= k != kNone;
         if (k == kNone || local.triangle_deflated[k]) continue;
         in_component[k] = 1;
         if (first == kNone) first = k;
         else closed.unite(first, k);
       }
+      o.bc0_edges += in_bc0;
     }
     // The local components, numbered by their smallest member; a triangle another tile can also
     // hold in a component is listed: one it does not own, or one it owns with a vertex it does not
@@ -360,6 +363,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     cl.outside_cells += o.outside_cells;
     cl.deflated_edges += o.deflated_edges;
     r.delaunay_cells += o.cells, r.delaunay_triangles += o.triangles, r.delaunay_edges += o.edges;
+    r.bc0_edges += o.bc0_edges;
   }
   for (auto d : cl.triangle_deflated) cl.deflated_triangles += d;
   for (VertexId v = 0; v < points.size(); ++v) {  // OC

@@ -52,6 +52,14 @@ void expect_classes_equal(const TiledBc0& tiled, const Reference& ref, const std
   EXPECT_EQ(tiled.delaunay_cells, ref.dt.num_cells()) << what;
   EXPECT_EQ(tiled.delaunay_triangles, ref.dt.num_triangles()) << what;
   EXPECT_EQ(tiled.delaunay_edges, ref.dt.num_edges()) << what;
+  // BC0's distinct edges, counted tile by tile, against BC0 itself; each is scanned once by a
+  // one-tile closure, at least once by the tiles.
+  std::vector<std::array<VertexId, 2>> edges;
+  for (const auto& g : ref.bc0) edges.push_back({g[0], g[1]}), edges.push_back({g[0], g[2]}), edges.push_back({g[1], g[2]});
+  std::sort(edges.begin(), edges.end()), edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  EXPECT_EQ(tiled.bc0_edges, edges.size()) << what;
+  if (tiled.tiles == 1) EXPECT_EQ(tiled.closure_edge_scans, edges.size()) << what;
+  else EXPECT_GE(tiled.closure_edge_scans, edges.size()) << what;
 }
 
 void expect_tiles_exact(std::span<const Point3> points, const std::string& what,

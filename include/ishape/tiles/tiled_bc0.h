@@ -80,7 +80,8 @@ TileGrid make_tile_grid(const Box3& box, double tile_size);
 //  4. closure rounds: each tile closes the triangles it owns (for each edge, its two
 //     smallest-key triangles, from the exact star it holds) and sends the ones owned by other
 //     tiles to them; rounds repeat until no tile sends anything. Every BC0 triangle is closed
-//     once, by its owner, so the closure work equals a one-tile run's;
+//     once, by its owner (an edge's star is scanned by each tile owning a BC0 triangle on it:
+//     closure_edge_scans against bc0_edges for a one-tile run);
 //  5. with options.classify, BC0's classification tile by tile (TiledBc0::classes).
 // Tiles run in parallel on TBB's threads (limit them with tbb::global_control).
 struct TiledBc0 {
@@ -92,6 +93,10 @@ struct TiledBc0 {
   std::size_t candidates = 0, spanning = 0;         // local Kruskal candidates, |S|
   int closure_rounds = 0;
   std::size_t messages = 0;                         // triangles sent between tiles
+  // The closure's work: the edges whose stars it scanned, summed over the tiles, and BC0's
+  // distinct edges, which a one-tile closure scans once each (an edge is scanned by every tile
+  // owning a BC0 triangle on it).
+  std::size_t closure_edge_scans = 0, bc0_edges = 0;
   std::vector<int> halo_rounds;                     // per non-empty tile
   std::size_t local_points = 0;                     // Σ over tiles of owned + halo points
   std::size_t resumed = 0, recomputed = 0;          // tiles read from the store, damaged files redone
