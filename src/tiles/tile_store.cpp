@@ -3,10 +3,12 @@
 
 #include <zstd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 
 #include "ishape/core/atomic_file.h"
 #include "ishape/core/errors.h"
@@ -31,14 +33,98 @@ struct Header {
 };
 static_assert(sizeof(Header) == 80);
 
-struct Writer {
-  std::vector<char> bytes;
+std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ull;
+
+// A file written as it is compressed: a header (rewritten at the end, when the sizes and the
+// checksum are known), then the payload handed over in pieces, compressed by zstd's streaming
+// interface straight into the file, with checksum64 of the whole payload computed on the way.
+// No copy of the payload is made (a large tile's closure table is tens of MB).
+class PayloadWriter {
+ public:
+  PayloadWriter(std::string path, const char (&magic)[8], std::uint32_t tile, std::uint64_t run_key,
+                const std::array<std::uint64_t, 4>& counts, std::uint64_t payload_bytes)
+      : path_(std::move(path)), file_(path_), cctx_(ZSTD_createCCtx()), out_(ZSTD_CStreamOutSize()) {
+    if (!cctx_) throw OutputError(path_ + ": zstd: out of memory");
+    std::memcpy(h_.magic, magic, 8);
+    h_.version = kVersion;
+    h_.tile = tile;
+    h_.run_key = run_key;
+    for (int k = 0; k < 4; ++k) h_.counts[k] = counts[k];
+    h_.payload_bytes = payload_bytes;
+    hash_ = kGolden ^ payload_bytes;
+    check(ZSTD_CCtx_setParameter(cctx_, ZSTD_c_compressionLevel, 1));
+    check(ZSTD_CCtx_setPledgedSrcSize(cctx_, payload_bytes));
+    file_.write(reinterpret_cast<const char*>(&h_), sizeof h_);
+  }
+  ~PayloadWriter() { ZSTD_freeCCtx(cctx_); }
+  PayloadWriter(const PayloadWriter&) = delete;
+  PayloadWriter& operator=(const PayloadWriter&) = delete;
+
   template <class T>
   void put(const T* data, std::size_t n) {
-    const auto* p = reinterpret_cast<const char*>(data);
-    bytes.insert(bytes.end(), p, p + n * sizeof(T));
+    const char* p = reinterpret_cast<const char*>(data);
+    const std::size_t size = n * sizeof(T);
+    hash(p, size);
+    compress(p, size, ZSTD_e_continue);
+    written_ += size;
   }
+
+  void commit() {
+    if (written_ != h_.payload_bytes) throw std::logic_error(path_ + ": the payload has another size than announced");
+    compress(nullptr, 0, ZSTD_e_end);
+    std::uint64_t tail = 0;
+    std::memcpy(&tail, carry_, carried_);
+    h_.checksum = mix64(hash_ ^ tail);
+    if (std::fseek(file_.stream(), 0, SEEK_SET) != 0) throw OutputError(path_ + ": write failed (seek)");
+    file_.write(reinterpret_cast<const char*>(&h_), sizeof h_);
+    file_.commit();
+  }
+
+ private:
+  void check(std::size_t code) const {
+    if (ZSTD_isError(code)) throw OutputError(path_ + ": zstd: " + ZSTD_getErrorName(code));
+  }
+  // checksum64's words, across the pieces' boundaries.
+  void hash(const char* p, std::size_t size) {
+    while (size > 0) {
+      const std::size_t take = std::min<std::size_t>(8 - carried_, size);
+      std::memcpy(carry_ + carried_, p, take);
+      carried_ += take, p += take, size -= take;
+      if (carried_ == 8) {
+        std::uint64_t w;
+        std::memcpy(&w, carry_, 8);
+        hash_ = mix64(hash_ ^ w) + kGolden;
+        carried_ = 0;
+      }
+    }
+  }
+  void compress(const char* p, std::size_t size, ZSTD_EndDirective mode) {
+    ZSTD_inBuffer in{p, size, 0};
+    for (;;) {
+      ZSTD_outBuffer out{out_.data(), out_.size(), 0};
+      const std::size_t left = ZSTD_compressStream2(cctx_, &out, &in, mode);
+      check(left);
+      file_.write(out_.data(), out.pos);
+      h_.compressed_bytes += out.pos;
+      if (mode == ZSTD_e_end ? left == 0 : in.pos == in.size) return;
+    }
+  }
+
+  std::string path_;
+  AtomicFile file_;
+  ZSTD_CCtx* cctx_;
+  std::vector<char> out_;
+  Header h_{};
+  std::uint64_t hash_ = 0, written_ = 0;
+  char carry_[8] = {};
+  std::size_t carried_ = 0;
 };
+
 struct Reader {  // over a payload whose size the header's counts were checked against
   const char* p;
   template <class T>
@@ -47,26 +133,6 @@ struct Reader {  // over a payload whose size the header's counts were checked a
     p += n * sizeof(T);
   }
 };
-
-void write_file(const std::string& path, const char (&magic)[8], std::uint32_t tile, std::uint64_t run_key,
-                const std::array<std::uint64_t, 4>& counts, const std::vector<char>& payload) {
-  std::vector<char> packed(ZSTD_compressBound(payload.size()));
-  const std::size_t n = ZSTD_compress(packed.data(), packed.size(), payload.data(), payload.size(), 1);
-  if (ZSTD_isError(n)) throw OutputError(path + ": zstd: " + ZSTD_getErrorName(n));
-  Header h{};
-  std::memcpy(h.magic, magic, 8);
-  h.version = kVersion;
-  h.tile = tile;
-  h.run_key = run_key;
-  for (int k = 0; k < 4; ++k) h.counts[k] = counts[k];
-  h.payload_bytes = payload.size();
-  h.compressed_bytes = n;
-  h.checksum = checksum64(payload.data(), payload.size());
-  AtomicFile file(path);
-  file.write(reinterpret_cast<const char*>(&h), sizeof h);
-  file.write(packed.data(), n);
-  file.commit();
-}
 
 // A file's checked payload and counts; `size_of(counts)` is the payload size they imply.
 struct Payload {
@@ -114,26 +180,28 @@ Payload read_file(const std::string& file, const char (&magic)[8], std::uint32_t
   return out;
 }
 
-constexpr std::size_t kCandidateBytes = sizeof(double) + 3 * sizeof(VertexId);
+// The payload sizes the counts imply (0 for counts a kind of file does not have).
+std::uint64_t tile_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // vertices, cells
+  return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1) + c[1] * sizeof(std::array<VertexId, 4>) +
+                                sizeof(std::int32_t) + sizeof(double);
+}
+std::uint64_t closure_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // candidates, nodes, picks, foreign
+  return c[0] * (sizeof(double) + 3 * sizeof(VertexId)) + c[1] * 24 + c[2] * 8 + c[3] * 12;
+}
 }  // namespace
 
 std::uint64_t checksum64(const void* data, std::size_t size) {
   const auto* p = static_cast<const unsigned char*>(data);
-  std::uint64_t h = 0x9e3779b97f4a7c15ull ^ size;
-  auto mix = [](std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  };
+  std::uint64_t h = kGolden ^ size;
   std::size_t i = 0;
   for (; i + 8 <= size; i += 8) {
     std::uint64_t w;
     std::memcpy(&w, p + i, 8);
-    h = mix(h ^ w) + 0x9e3779b97f4a7c15ull;
+    h = mix64(h ^ w) + kGolden;
   }
   std::uint64_t tail = 0;
   std::memcpy(&tail, p + i, size - i);
-  return mix(h ^ tail);
+  return mix64(h ^ tail);
 }
 
 TileStore::TileStore(std::string dir, std::uint64_t run_key) : dir_(std::move(dir)), run_key_(run_key) {
@@ -162,9 +230,9 @@ std::string TileStore::pieces_path(std::uint32_t tile) const {
 }
 
 void TileStore::write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const {
-  Writer w;
+  PayloadWriter w(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), 0, 0, 0}, pieces.size_bytes());
   w.put(pieces.data(), pieces.size());
-  write_file(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), 0, 0, 0}, w.bytes);
+  w.commit();
 }
 
 std::vector<std::uint32_t> TileStore::read_pieces_or_throw(std::uint32_t tile, std::size_t count) const {
@@ -182,21 +250,19 @@ std::vector<std::uint32_t> TileStore::read_pieces_or_throw(std::uint32_t tile, s
 
 // The triangulation's payload: global ids, owned flags, cells, rounds, initial halo.
 void TileStore::write(const TileRecord& r) const {
-  Writer w;
+  PayloadWriter w(path(r.tile), kTileMagic, r.tile, run_key_, {r.global.size(), r.cells.size(), 0, 0},
+                  tile_payload_bytes({r.global.size(), r.cells.size(), 0, 0}));
   w.put(r.global.data(), r.global.size());
   w.put(r.owned.data(), r.owned.size());
   w.put(r.cells.data(), r.cells.size());
   w.put(&r.rounds, 1);
   w.put(&r.initial_halo, 1);
-  write_file(path(r.tile), kTileMagic, r.tile, run_key_, {r.global.size(), r.cells.size(), 0, 0}, w.bytes);
+  w.commit();
 }
 
 TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   ReadResult out;
-  Payload got = read_file(path(tile), kTileMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
-    return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1) + c[1] * sizeof(std::array<VertexId, 4>) +
-                                  sizeof(std::int32_t) + sizeof(double);
-  });
+  Payload got = read_file(path(tile), kTileMagic, tile, run_key_, tile_payload_bytes);
   out.status = got.status;
   out.problem = std::move(got.problem);
   if (got.status != Status::ok) return out;
@@ -216,21 +282,19 @@ TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
 
 // The closure's payload: candidates, nodes, node edges, picks, foreign triangles.
 void TileStore::write(const TileClosure& c) const {
-  Writer w;
+  const std::array<std::uint64_t, 4> counts{c.candidates.size(), c.nodes.size(), c.picks.size(), c.foreign.size()};
+  PayloadWriter w(closure_path(c.tile), kClosureMagic, c.tile, run_key_, counts, closure_payload_bytes(counts));
   for (const auto& [len2, g] : c.candidates) w.put(&len2, 1), w.put(g.data(), 3);
   w.put(c.nodes.data(), c.nodes.size());
   w.put(c.node_edges.data(), c.node_edges.size());
   w.put(c.picks.data(), c.picks.size());
   w.put(c.foreign.data(), c.foreign.size());
-  write_file(closure_path(c.tile), kClosureMagic, c.tile, run_key_,
-             {c.candidates.size(), c.nodes.size(), c.picks.size(), c.foreign.size()}, w.bytes);
+  w.commit();
 }
 
 TileClosure TileStore::read_closure_or_throw(std::uint32_t tile) const {
   const std::string file = closure_path(tile);
-  Payload got = read_file(file, kClosureMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
-    return c[0] * kCandidateBytes + c[1] * 24 + c[2] * 8 + c[3] * 12;
-  });
+  Payload got = read_file(file, kClosureMagic, tile, run_key_, closure_payload_bytes);
   if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
   if (got.status == Status::damaged) throw TileStoreError(got.problem);
   TileClosure c;
