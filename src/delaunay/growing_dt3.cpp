@@ -223,10 +223,11 @@ FlatDt3 GrowingDt3::flatten(std::span<const VertexId> sorted_ids, std::vector<Po
   if (sorted_ids.size() != dt.number_of_vertices() || points.size() != sorted_ids.size())
     throw std::logic_error("GrowingDt3::flatten: the ids are not those inserted");
   const VertexId inf = VertexId(sorted_ids.size());
-  auto local = [&](Dt::Vertex_handle v) {
-    if (dt.is_infinite(v)) return inf;
-    return VertexId(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v->info().id) - sorted_ids.begin());
-  };
+  // Each vertex's local id once (its global id is not needed after this), not a search per cell
+  // corner: there are about 26 corners per vertex.
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    v->info().id = VertexId(std::lower_bound(sorted_ids.begin(), sorted_ids.end(), v->info().id) - sorted_ids.begin());
+  auto local = [&](Dt::Vertex_handle v) { return dt.is_infinite(v) ? inf : v->info().id; };
   // Cell ids in CGAL's order, kept in the cells' stamps (the structure goes right after).
   std::vector<std::array<VertexId, 4>> cells;
   std::vector<std::array<CellId, 4>> neighbours;
