@@ -24,6 +24,7 @@ struct CellInfo {
   std::uint32_t stamp = 0;      // the last open_cells() pass that listed the cell (or looked at it)
   std::uint32_t examined = 0;   // the last incremental pass that examined it
   bool final = false;
+  std::uint8_t need_edge = 0;   // the edge (0..5) whose apex made it needed last time: tried first
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexInfo, Kernel>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<CellInfo, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
@@ -195,15 +196,18 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
     } while (++ring != done);
     return false;
   };
+  static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   std::vector<Dt::Cell_handle> star;
   auto examine_cell = [&](Dt::Cell_handle c) {
     if (c->info().examined == examine) return;
     c->info().examined = examine;
     bool needed = false;
     for (int m = 0; m < 4 && !needed; ++m) needed = finite(c->vertex(m)) && c->vertex(m)->info().needed;
-    for (int j = 0; j < 4 && !needed; ++j)
-      for (int k = j + 1; k < 4 && !needed; ++k)
-        if (finite(c->vertex(j)) && finite(c->vertex(k))) needed = apex_needed(c, j, k);
+    // The edges, the one that made the cell needed last time first (most often it still does).
+    for (int r = 0; r < 6 && !needed; ++r) {
+      const int e = (c->info().need_edge + r) % 6, j = kEdge[e][0], k = kEdge[e][1];
+      if (finite(c->vertex(j)) && finite(c->vertex(k)) && apex_needed(c, j, k)) needed = true, c->info().need_edge = std::uint8_t(e);
+    }
     if (needed) list(c, listed);
   };
   for (Dt::Cell_handle c : open)
