@@ -2,6 +2,7 @@
 // (tiled_bc0.cpp: triangulations, candidates, closure; tiled_classify.cpp: classification).
 #pragma once
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -59,6 +60,13 @@ struct OwnerOf {
 inline Triple global_triple(const Tile& t, TriangleId u) {
   const auto& v = t.td.dt.tri_v[u];
   return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
+}
+
+// The threads a run may use: the arena's slots, capped by a tbb::global_control (--threads),
+// which the arena's own concurrency does not show.
+inline int run_threads() {
+  return std::min(tbb::this_task_arena::max_concurrency(),
+                  int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
 }
 
 // Runs f(i) for every tile index on the arena's threads, one tile a task, each isolated: a thread

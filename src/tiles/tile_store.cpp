@@ -211,23 +211,16 @@ TileStore::TileStore(std::string dir, std::uint64_t run_key) : dir_(std::move(di
     throw OutputError(dir_ + ": cannot create the work directory" + (ec ? ": " + ec.message() : std::string()));
 }
 
-std::string TileStore::path(std::uint32_t tile) const {
-  char name[32];
-  std::snprintf(name, sizeof name, "tile_%07u.ist", tile);
-  return dir_ + "/" + name;
+// tile_<index>.<ext>, for each kind of tile file.
+static std::string tile_file(const std::string& dir, std::uint32_t tile, const char* ext) {
+  char name[40];
+  std::snprintf(name, sizeof name, "tile_%07u.%s", tile, ext);
+  return dir + "/" + name;
 }
 
-std::string TileStore::closure_path(std::uint32_t tile) const {
-  char name[32];
-  std::snprintf(name, sizeof name, "tile_%07u.isc", tile);
-  return dir_ + "/" + name;
-}
-
-std::string TileStore::pieces_path(std::uint32_t tile) const {
-  char name[32];
-  std::snprintf(name, sizeof name, "tile_%07u.isp", tile);
-  return dir_ + "/" + name;
-}
+std::string TileStore::path(std::uint32_t tile) const { return tile_file(dir_, tile, "ist"); }
+std::string TileStore::closure_path(std::uint32_t tile) const { return tile_file(dir_, tile, "isc"); }
+std::string TileStore::pieces_path(std::uint32_t tile) const { return tile_file(dir_, tile, "isp"); }
 
 void TileStore::write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const {
   PayloadWriter w(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), 0, 0, 0}, pieces.size_bytes());

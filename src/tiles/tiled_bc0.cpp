@@ -3,7 +3,6 @@
 #include "ishape/tiles/tiled_bc0.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -194,10 +193,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   const OwnerOf tile_of{r.grid, slot, points};
   for (const Tile& t : tiles) r.largest_tile = std::max(r.largest_tile, t.owned.size());
   // Tiles in flight: TBB's threads, or fewer when their estimated memory must fit flight_bytes.
-  // The threads a run may use: the arena's slots, capped by a tbb::global_control (--threads),
-  // which the arena's own concurrency does not show.
-  int in_flight = std::min(tbb::this_task_arena::max_concurrency(),
-                           int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  int in_flight = run_threads();
   if (options.flight_bytes > 0) {
     const double per_tile = kTileBytesPerOwnedPoint * double(std::max<std::size_t>(r.largest_tile, 1));
     in_flight = std::clamp(int(double(options.flight_bytes) / per_tile), 1, in_flight);

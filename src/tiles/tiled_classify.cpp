@@ -159,7 +159,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   // BC0 packed while the tiles run (packed_triangles.h), unpacked into the result at the end.
   PackedTriangles bc0(std::move(r.triangles), points.size());
   r.triangles = {};
-  int in_flight = tbb::this_task_arena::max_concurrency();
+  int in_flight = run_threads();
   if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
   tbb::task_arena arena(in_flight);
 
