@@ -57,8 +57,16 @@ struct PointIndex::Tree {
     // The slab lo <= n·x <= hi (n a unit vector) that holds the node's points, n across the
     // points' least spread: on a surface sample, a thin slab along the surface where the box
     // is a cube around it (none, lo = -inf, above kSlabPoints points).
-    std::array<double, 3> n;
     double lo, hi;
+    // With the slab, the points' extents along u across n (their widest spread) and v = n × u
+    // (computed again when needed, the same doubles): the three bound a plate, whose distance
+    // bounds a ball's far better than the box's where the ball nearly touches a sampled surface
+    // (none: ulo = +inf). On 2·10^6 elephant samples a tile's ball searches entered 8× fewer
+    // leaves and half the nodes (docs/tiles.md, session 19).
+    double ulo, uhi, vlo, vhi;
+    // The directions in floats (a node is 136 bytes, not 160): nearly unit and orthogonal,
+    // which the bounds allow for; lo, hi and the extents are those of the floats' values.
+    std::array<float, 3> n, u;
     std::uint32_t begin, end;  // range in entries
     std::uint32_t right;       // index of the right child; 0 for a leaf
   };
@@ -85,7 +93,8 @@ struct PointIndex::Tree {
 
   void build(std::uint32_t at, std::uint32_t b, std::uint32_t e) {
     const double inf = std::numeric_limits<double>::infinity();
-    nodes[at] = {bounding_box_of(b, e), {0, 0, 0}, -inf, inf, b, e, 0};
+    nodes[at] = {bounding_box_of(b, e), -inf, inf, inf, -inf, inf, -inf, {0, 0, 0}, {0, 0, 0}, b, e, 0};
+    static_assert(sizeof(Node) == 136);
     if (e - b <= kSlabPoints) set_slab(nodes[at]);
     if (e - b <= kLeafSize) return;
     const Box3& box = nodes[at].box;
@@ -141,35 +150,72 @@ struct PointIndex::Tree {
     const double det = b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
     const double phi = std::acos(std::clamp(det / 2, -1.0, 1.0)) / 3;
     const double least = q + 2 * p * std::cos(phi + 2.0943951023931957);  // + 2π/3
-    const std::array<double, 3> r0{c00 - least, c01, c02}, r1{c01, c11 - least, c12}, r2{c02, c12, c22 - least};
-    auto cross = [](const std::array<double, 3>& u, const std::array<double, 3>& v) {
-      return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double most = q + 2 * p * std::cos(phi);
+    // A unit eigenvector of the covariance for eigenvalue l (the largest cross product of the
+    // rows of C − l I), or zeros.
+    auto eigenvector = [&](double l) {
+      const std::array<double, 3> r0{c00 - l, c01, c02}, r1{c01, c11 - l, c12}, r2{c02, c12, c22 - l};
+      std::array<double, 3> n = cross(r0, r1);
+      for (const auto& w : {cross(r0, r2), cross(r1, r2)})
+        if (norm2(w) > norm2(n)) n = w;
+      const double len = std::sqrt(norm2(n));
+      if (!(len > 0) || !std::isfinite(len)) return std::array<double, 3>{0, 0, 0};
+      for (double& x : n) x /= len;
+      return n;
     };
-    auto norm2 = [](const std::array<double, 3>& v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; };
-    std::array<double, 3> n = cross(r0, r1);
-    for (const auto& v : {cross(r0, r2), cross(r1, r2)})
-      if (norm2(v) > norm2(n)) n = v;
-    const double len = std::sqrt(norm2(n));
-    if (!(len > 0) || !std::isfinite(len)) return;
-    for (double& x : n) x /= len;
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo, extent = 0;
+    const std::array<double, 3> n0 = eigenvector(least);
+    if (norm2(n0) == 0) return;
+    // u across n along the widest spread (any unit u across n would be correct).
+    std::array<double, 3> u0 = eigenvector(most);
+    const double un = u0[0] * n0[0] + u0[1] * n0[1] + u0[2] * n0[2];
+    for (int k = 0; k < 3; ++k) u0[k] -= un * n0[k];
+    if (!(norm2(u0) > 0.25))
+      u0 = cross(n0, std::fabs(n0[0]) < 0.6 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0});
+    const double ul = std::sqrt(norm2(u0));
+    for (double& x : u0) x /= ul;
+    for (int k = 0; k < 3; ++k) node.n[k] = float(n0[k]), node.u[k] = float(u0[k]);
+    const std::array<double, 3> n = widen(node.n), u = widen(node.u), v = cross(n, u);
+    const double inf = std::numeric_limits<double>::infinity();
+    double lo = inf, hi = -inf, ulo = inf, uhi = -inf, vlo = inf, vhi = -inf, extent = 0;
     for (std::uint32_t i = b; i < e; ++i) {
       const Point3& x = entries[i].p;
       const double t = n[0] * x.x + n[1] * x.y + n[2] * x.z;
+      const double tu = u[0] * x.x + u[1] * x.y + u[2] * x.z, tv = v[0] * x.x + v[1] * x.y + v[2] * x.z;
       lo = std::min(lo, t), hi = std::max(hi, t);
+      ulo = std::min(ulo, tu), uhi = std::max(uhi, tu), vlo = std::min(vlo, tv), vhi = std::max(vhi, tv);
       extent = std::max({extent, std::fabs(x.x), std::fabs(x.y), std::fabs(x.z)});
     }
     const double margin = 1e-12 * extent + 1e-300;  // rounding of n·x is below 1e-15 × extent
-    node.n = n, node.lo = lo - margin, node.hi = hi + margin;
+    node.lo = lo - margin, node.hi = hi + margin;
+    node.ulo = ulo - margin, node.uhi = uhi + margin, node.vlo = vlo - margin, node.vhi = vhi + margin;
   }
+  static std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  }
+  static double norm2(const std::array<double, 3>& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
+  static std::array<double, 3> widen(const std::array<float, 3>& a) { return {a[0], a[1], a[2]}; }
 
   // A lower bound of the squared distance from c to the node's points: to its box, and to its
   // slab, less the rounding of n·c (c_max: c's largest coordinate magnitude) and n's length.
-  static double lower_bound2(const Node& node, const std::array<double, 3>& c, double c_max) {
+  // With a plate, the squared distance to it. The frame (n, u, v) is orthonormal up to the
+  // floats' rounding (below 10^-7 in each product), so the squared gaps along its axes sum to at
+  // most |x − c|² (1 + 10^-6) for any x in it, and one gap squared to at most that too.
+  // Past `limit` it may return any value above limit (the caller only compares).
+  static inline __attribute__((always_inline)) double lower_bound2(const Node& node, const std::array<double, 3>& c,
+                                                                  double c_max, double limit) {
     const double box = PointIndex::box_distance2(node.box, c);
-    const double t = node.n[0] * c[0] + node.n[1] * c[1] + node.n[2] * c[2];
-    const double gap = (std::max(node.lo - t, t - node.hi) - 1e-12 * c_max) * (1 - 1e-12);
-    return gap > 0 ? std::max(box, gap * gap) : box;
+    if (box > limit) return box;
+    auto gap = [&](const std::array<double, 3>& a, double lo, double hi) {
+      const double t = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+      const double g = std::max(lo - t, t - hi) - 1e-12 * c_max;
+      return g > 0 ? g * g : 0.0;
+    };
+    const std::array<double, 3> n = widen(node.n);
+    const double across = gap(n, node.lo, node.hi), slab = across * (1 - 1e-5);
+    if (!(node.ulo <= node.uhi) || slab > limit) return std::max(box, slab);
+    const std::array<double, 3> u = widen(node.u);
+    const double plate = (across + gap(u, node.ulo, node.uhi) + gap(cross(n, u), node.vlo, node.vhi)) * (1 - 1e-5);
+    return std::max(box, plate);
   }
 
   static double distance2(const Point3& p, const std::array<double, 3>& c) {
@@ -206,7 +252,8 @@ struct PointIndex::Tree {
       return;
     }
     const std::uint32_t a = at + 1, b = node.right;
-    const double da = lower_bound2(nodes[a], c, c_max), db = lower_bound2(nodes[b], c, c_max);
+    const double limit = std::min(r2, best.worst());
+    const double da = lower_bound2(nodes[a], c, c_max, limit), db = lower_bound2(nodes[b], c, c_max, limit);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
     if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip);
@@ -230,7 +277,7 @@ struct PointIndex::Tree {
       return false;
     }
     std::uint32_t first = at + 1, second = node.right;
-    auto bound = [&](const Node& n) { return s.bound(n.box, n.n, n.lo, n.hi); };
+    auto bound = [&](const Node& n) { return s.bound(n.box, widen(n.n), n.lo, n.hi); };
     double b_first = bound(nodes[first]), b_second = bound(nodes[second]);
     if (b_second < b_first) std::swap(first, second), std::swap(b_first, b_second);
     if (enter(b_first, s) && search(first, s, skip)) return true;  // the limit may fall meanwhile
@@ -264,14 +311,14 @@ std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, do
   if (k == 0 || tree_->nodes.empty()) return 0;
   Tree::Best best{k, 0, ids, d2};
   const double c_max = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])});
-  if (Tree::lower_bound2(tree_->nodes[0], c, c_max) <= r2) tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
+  if (Tree::lower_bound2(tree_->nodes[0], c, c_max, r2) <= r2) tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
   return best.size;
 }
 
 void PointIndex::search(Search& s, const Box3* skip) const {
   if (tree_->nodes.empty()) return;
   const Tree::Node& root = tree_->nodes[0];
-  if (Tree::enter(s.bound(root.box, root.n, root.lo, root.hi), s)) tree_->search(0, s, skip);
+  if (Tree::enter(s.bound(root.box, Tree::widen(root.n), root.lo, root.hi), s)) tree_->search(0, s, skip);
 }
 
 std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,

@@ -263,6 +263,40 @@ TEST(PointIndex, NearestAcceptedFindsPointsJustInsideBallsTangentToASampledSurfa
   }
 }
 
+TEST(PointIndex, NearestAcceptedFindsPointsJustInsideBallsTangentToATiltedPlane) {
+  // Small nodes are also bounded by a plate (their slab and their extents along two directions
+  // across it): balls that touch a sampled plane, tilted against the axes and far from the
+  // origin, from centres beside the nodes they nearly reach, so that only the plate's lateral
+  // extents leave those nodes out. A wrong extent loses the points just inside.
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Vec o{-3e5, 7e5, 2e6};
+  const Vec e1{0.6, 0.8, 0}, e2{-0.48, 0.36, 0.8}, nrm{0.64, -0.48, 0.6};  // orthonormal
+  std::vector<Point3> p;
+  for (int i = 0; i < 40000; ++i) {
+    const double a = 4 * u(rng) - 2, b = u(rng) - 0.5, h = (u(rng) - 0.5) * 1e-3;  // elongated, thin
+    p.push_back({o[0] + a * e1[0] + b * e2[0] + h * nrm[0], o[1] + a * e1[1] + b * e2[1] + h * nrm[1],
+                 o[2] + a * e1[2] + b * e2[2] + h * nrm[2]});
+  }
+  const PointIndex index(p);
+  std::size_t nonempty = 0;
+  for (int q = 0; q < 400; ++q) {
+    const double a = 3 * u(rng) - 1.5, b = 0.8 * u(rng) - 0.4, r = 0.02 + 0.3 * u(rng);
+    const double at = r + (u(rng) - 0.5) * 2e-3;  // just short of the plane or a little through it
+    const double side = q % 2 == 0 ? 1 : -1;
+    const Vec c{o[0] + a * e1[0] + b * e2[0] + side * at * nrm[0], o[1] + a * e1[1] + b * e2[1] + side * at * nrm[1],
+                o[2] + a * e1[2] + b * e2[2] + side * at * nrm[2]};
+    for (std::size_t k : {1, 8}) {
+      std::vector<VertexId> ids(k);
+      std::vector<double> dist(k);
+      ids.resize(index.nearest_accepted(c, r * r, k, ids.data(), dist.data(), [](VertexId) { return true; }));
+      EXPECT_EQ(ids, brute_nearest(p, c, k, [&](const Point3& x) { return d2(x, c) <= r * r; })) << "query " << q;
+      nonempty += !ids.empty();
+    }
+  }
+  EXPECT_GT(nonempty, 100u);  // the balls do reach the points, often
+}
+
 TEST(PointIndex, TheTreeDoesNotDependOnTheThreadsThatBuiltIt) {
   // Large enough for the parallel build: the same answers, in the same order, from one thread.
   const std::vector<Point3> p = cloud(200000, 31);
