@@ -169,7 +169,7 @@ std::uint64_t closure_bytes(const Tile& t) {
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  // The k-d tree over all points serves the triangulations only (about 41 bytes a point). A
+  // The k-d tree over all points serves the triangulations only (41-46 bytes a point). A
   // resumed run builds it only when a tile has to be triangulated (one thread builds it then).
   std::optional<PointIndex> index;
   std::once_flag index_built;

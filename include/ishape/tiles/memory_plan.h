@@ -9,8 +9,8 @@ namespace ishape {
 inline constexpr double kOneTileBytesPerPoint = 2600;
 // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
 // "Session 12"): during the triangulations the points and their k-d tree with its own copy of
-// them (about 80 bytes a point at 2·10^7), after them BC0 (28), the points and the
-// classification's arrays and lists (estimated, about 90 together).
+// them (about 83 bytes a point at 2·10^7 with session 19's plates), after them BC0 (28), the
+// points and the classification's arrays and lists (estimated, about 90 together).
 inline constexpr double kGlobalBytesPerPoint = 120;
 
 // How `--memory-limit` is shared by a tiled run (docs/tiles.md, "Tile size and tiles in flight").

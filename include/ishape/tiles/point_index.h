@@ -34,7 +34,8 @@ Box3 bounding_box(std::span<const Point3> points);
 // A k-d tree over the points whose nodes keep the tight box of their points: what the tiles'
 // halo certification asks, "which points lie in this box, which may lie in this ball, which are
 // nearest, which is the best beyond this plane?", answered conservatively without scanning every
-// point. It keeps its own copy of the points in its leaves' order (about 41 bytes a point).
+// point. It keeps its own copy of the points in its leaves' order (41-46 bytes a point: 32 for the
+// copy, 136-byte nodes, one per 10-15 points).
 class PointIndex {
  public:
   explicit PointIndex(std::span<const Point3> points);
@@ -71,8 +72,9 @@ class PointIndex {
   // +∞ leaves the box out. While limit() is +∞ nothing but such boxes is left out.
   //
   // A node of at most a few thousand points also has a slab lo <= n·x <= hi holding them (n a
-  // unit vector across their least spread; no slab: lo = −∞, hi = +∞); bound(box, n, lo, hi) is
-  // asked with it, and by default ignores it. A Bound callable with (box, n, lo, hi) gets it.
+  // unit vector across their least spread, to a float's precision; no slab: lo = −∞, hi = +∞);
+  // bound(box, n, lo, hi) is asked with it, and by default ignores it. A Bound callable with
+  // (box, n, lo, hi) gets it.
   struct Search {
     virtual double bound(const Box3& box) const = 0;
     virtual double bound(const Box3& box, const std::array<double, 3>& n, double lo, double hi) const {
