@@ -6,7 +6,9 @@
 // Reads IN (canonical points, as `ishape bc0` does), lays the same tile grid, and builds the
 // certified triangulation (tile_delaunay.h) of each tile named by `--tile G` (grid ids, as
 // `--progress` and the tile store name them) and of the K tiles with the most points. Prints one
-// line a tile: owned and held points, halo rounds, the first halo width, seconds. `--every K`
+// line a tile: owned and held points, the needed ones per owned point (the vertices of the cells
+// it must know: held minus needed is what the fetch rule took in vain), halo rounds, the first
+// halo width, seconds. `--every K`
 // adds every K-th non-empty tile in grid order (a sample of the run's tiles). No global
 // triangulation is built, so a tile of a 2·10^7-point run is probed in seconds. Tiles run one at
 // a time, so the seconds of one tile are its own; with `--together` they run tile-parallel on T
@@ -30,6 +32,28 @@
 #include "ishape/io/read_points.h"
 #include "ishape/tiles/tile_delaunay.h"
 #include "ishape/tiles/tiled_bc0.h"
+
+namespace {
+// The points a tile cannot do without: the vertices of its needed cells (tile_delaunay.h), which
+// are global cells once certified. Held minus needed is what the fetch rule took in vain.
+std::size_t needed_vertices(const ishape::TileDelaunay& td) {
+  using namespace ishape;
+  const FlatDt3& dt = td.dt;
+  std::vector<std::uint8_t> needed(dt.num_vertices() + 1, 0);
+  auto mark = [&](CellId c) {
+    for (VertexId v : dt.cell_v[c]) needed[v] = 1;
+  };
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    for (VertexId v : dt.cell_v[c])
+      if (v != dt.infinite_vertex() && td.owned[v]) mark(c);
+  for (TriangleId t = 0; t < dt.num_triangles(); ++t) {  // owned triangles: the star of the edge v1v2
+    if (!td.owned[dt.tri_v[t][0]]) continue;
+    for (TriangleId u : dt.triangles_around(dt.tri_e[t][2]))
+      for (CellId c : dt.tri_c[u]) mark(c);
+  }
+  return std::size_t(std::count(needed.begin(), needed.end() - 1, 1));
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace ishape;
@@ -95,7 +119,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "%s: %zu points, grid %d x %d x %d of side %g\n", input.c_str(), points.size(), grid.dims[0],
                grid.dims[1], grid.dims[2], grid.side);
-  std::printf("tile\towned\theld\theld_per_owned\trounds\tinitial_halo\tseconds\n");
+  std::printf("tile\towned\theld\theld_per_owned\tneeded_per_owned\trounds\tinitial_halo\tseconds\n");
   std::mutex print;
   double total = 0;  // the tiles' own seconds
   std::size_t owned_total = 0;
@@ -103,10 +127,12 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const TileDelaunay td = certified_tile_delaunay(points, index, grid.tile_box(g), owned[g], -1, rounds);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t needed = needed_vertices(td);
     const std::lock_guard<std::mutex> lock(print);
     total += seconds, owned_total += owned[g].size();
-    std::printf("%u\t%zu\t%zu\t%.2f\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
-                double(td.global.size()) / double(owned[g].size()), td.rounds, td.initial_halo, seconds);
+    std::printf("%u\t%zu\t%zu\t%.2f\t%.2f\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
+                double(td.global.size()) / double(owned[g].size()), double(needed) / double(owned[g].size()), td.rounds,
+                td.initial_halo, seconds);
     std::fflush(stdout);
   };
   const auto start = std::chrono::steady_clock::now();
