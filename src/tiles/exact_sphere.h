@@ -1,4 +1,4 @@
-// src/tiles/exact_sphere.h — CGAL's exact constructions for the nearly flat cells, kept in one
+// src/tiles/exact_sphere.h — exact circumspheres and predicates for the nearly flat cells, kept in one
 // translation unit.
 #pragma once
 #include <array>
@@ -7,8 +7,9 @@
 
 namespace ishape::detail {
 // A ball that surely contains the circumsphere of the tetrahedron p0..p3 (not flat): the
-// circumcentre and squared radius computed exactly (CGAL's exact kernel), rounded outward. The
-// radius is +inf (and the centre may be) when the sphere is beyond the range of doubles.
+// circumcentre from exact numerators and denominator (CGAL::Mpzf) and one interval division, so
+// rounded outward, and a radius that covers it. The radius is +inf (and the centre may be) when
+// the sphere is beyond the range of doubles.
 struct SureBall {
   std::array<double, 3> center;  // each coordinate within center_error of the exact one
   double radius;

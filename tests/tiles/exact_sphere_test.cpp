@@ -1,9 +1,11 @@
 // The exact spheres behind the certification of nearly flat cells.
 #include "tiles/exact_sphere.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace ishape {
 namespace {
@@ -41,6 +43,43 @@ TEST(SureCircumball, ARegularTetrahedronGetsItsSphere) {
   EXPECT_GE(b.radius, std::sqrt(3.0));
   EXPECT_TRUE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], {0, 0, 1.7320508075688772}));  // just inside
   EXPECT_FALSE(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], {0, 0, 1.7320508075688774}));
+}
+
+TEST(SureCircumball, HoldsTheExactCentreOfNearlyFlatAndOrdinaryCells) {
+  // Against CGAL's exact kernel (rationals: another computation than the Mpzf numerators):
+  // the exact centre within center_error of the centre given, and the ball about that centre
+  // holding the exact sphere. The fourth point sits at heights from 10^-3 down to 10^-17 above
+  // the plane of the first three, so the determinant ranges over the cells a tile meets; the
+  // coordinates are about 0, so their differences are not exact in doubles.
+  using K = CGAL::Exact_predicates_exact_constructions_kernel;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 300; ++i) {
+    Point3 p[4];
+    for (int k = 0; k < 3; ++k) p[k] = {0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)};  // about 0: inexact differences
+    const double s = u(rng), t = u(rng), h = std::pow(10.0, -3 - (i % 15));
+    // In the plane of p0 p1 p2 (up to rounding), then lifted along a fixed direction by h.
+    p[3] = {p[0].x + s * (p[1].x - p[0].x) + t * (p[2].x - p[0].x) + h,
+            p[0].y + s * (p[1].y - p[0].y) + t * (p[2].y - p[0].y) - 0.5 * h,
+            p[0].z + s * (p[1].z - p[0].z) + t * (p[2].z - p[0].z) + 0.25 * h};
+    auto P = [](const Point3& q) { return K::Point_3(q.x, q.y, q.z); };
+    if (CGAL::orientation(P(p[0]), P(p[1]), P(p[2]), P(p[3])) == CGAL::COPLANAR) continue;
+    // The exact values (the lazy kernel's first intervals may be wide), rounded to tight intervals.
+    const auto c = CGAL::exact(CGAL::circumcenter(P(p[0]), P(p[1]), P(p[2]), P(p[3])));
+    const detail::SureBall b = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+    ASSERT_TRUE(std::isfinite(b.radius)) << i;
+    const auto r2 = CGAL::to_interval(CGAL::squared_distance(c, CGAL::exact(P(p[0]))));
+    const std::pair<double, double> x[3] = {CGAL::to_interval(c.x()), CGAL::to_interval(c.y()), CGAL::to_interval(c.z())};
+    double off2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(std::fabs(b.center[k] - x[k].first), b.center_error * (1 + 1e-15)) << i;
+      EXPECT_LE(std::fabs(b.center[k] - x[k].second), b.center_error * (1 + 1e-15)) << i;
+      const double d = std::max(std::fabs(b.center[k] - x[k].first), std::fabs(b.center[k] - x[k].second));
+      off2 += d * d;
+    }
+    EXPECT_GE(b.radius, std::sqrt(r2.second) + std::sqrt(off2)) << i;  // holds the exact sphere
+    EXPECT_LE(b.radius, std::sqrt(r2.second) * (1 + 1e-9)) << i;       // and not much more
+  }
 }
 
 TEST(HullFacetSide, PlacesPointsAsCgalTestsAnInfiniteCell) {
