@@ -17,8 +17,9 @@ struct SureBall {
 };
 SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3);
 
-// Whether q lies inside or on the circumsphere of p0..p3 (exact predicate): a point on it is a
-// violator too, for the perturbation to decide as in the global triangulation.
+// Whether q lies inside or on the circumsphere of p0..p3, which must be positively oriented (as
+// CGAL's finite cells are) (exact predicate): a point on it is a violator too, for the
+// perturbation to decide as in the global triangulation.
 bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q);
 
 // Where q lies for the hull facet p0 p1 p2, whose outside is where (p1 − p0) × (p2 − p0) points

@@ -10,6 +10,12 @@
 namespace ishape {
 namespace {
 
+using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+Exact::Point_3 exact_point(const Point3& q) { return {q.x, q.y, q.z}; }
+CGAL::Orientation orientation(const Point3 (&p)[4]) {
+  return CGAL::orientation(exact_point(p[0]), exact_point(p[1]), exact_point(p[2]), exact_point(p[3]));
+}
+
 double distance(const std::array<double, 3>& c, const Point3& p) {
   return std::sqrt((p.x - c[0]) * (p.x - c[0]) + (p.y - c[1]) * (p.y - c[1]) + (p.z - c[2]) * (p.z - c[2]));
 }
@@ -20,10 +26,12 @@ TEST(SureCircumball, ANearlyFlatCellGetsItsFiniteFarSphere) {
   // determinant, and the ball once came out with a NaN centre, which the halo test read as
   // "inside" (a cell certified with a point in its sphere). The centre and radius here were
   // computed with exact rationals (Python's fractions).
+  // (In positive orientation, as in_or_on_sphere requires and CGAL's cells are.)
   const Point3 p[4] = {{-0.23596766249925977, -0.18060769858434061, 0.11511490161572693},
                        {-0.23137194329290744, -0.18540601491022118, 0.12129938145987607},
-                       {-0.22336230378505614, -0.19390628566505477, 0.1320548158221288},
-                       {-0.21722207561042717, -0.20025817622726175, 0.14032769298446765}};
+                       {-0.21722207561042717, -0.20025817622726175, 0.14032769298446765},
+                       {-0.22336230378505614, -0.19390628566505477, 0.1320548158221288}};
+  ASSERT_EQ(orientation(p), CGAL::POSITIVE);
   const Point3 inside{-0.23260670251438167, -0.18413286337972345, 0.11963505778025393};  // depth 1.7·10^-5
   const detail::SureBall b = detail::sure_circumball(p[0], p[1], p[2], p[3]);
   const double want[3] = {-3621368493499.834, -400995158010.53534, 2379940026726.84}, radius = 4351921577105.371;
@@ -36,7 +44,8 @@ TEST(SureCircumball, ANearlyFlatCellGetsItsFiniteFarSphere) {
 }
 
 TEST(SureCircumball, ARegularTetrahedronGetsItsSphere) {
-  const Point3 p[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  const Point3 p[4] = {{1, 1, 1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, -1}};
+  ASSERT_EQ(orientation(p), CGAL::POSITIVE);
   const detail::SureBall b = detail::sure_circumball(p[0], p[1], p[2], p[3]);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(b.center[k], 0.0);
   EXPECT_NEAR(b.radius, std::sqrt(3.0), 1e-9);
@@ -54,6 +63,7 @@ TEST(SureCircumball, HoldsTheExactCentreOfNearlyFlatAndOrdinaryCells) {
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
+  int in = 0, out = 0;
   for (int i = 0; i < 300; ++i) {
     Point3 p[4];
     for (int k = 0; k < 3; ++k) p[k] = {0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)};  // about 0: inexact differences
@@ -79,7 +89,24 @@ TEST(SureCircumball, HoldsTheExactCentreOfNearlyFlatAndOrdinaryCells) {
     }
     EXPECT_GE(b.radius, std::sqrt(r2.second) + std::sqrt(off2)) << i;  // holds the exact sphere
     EXPECT_LE(b.radius, std::sqrt(r2.second) * (1 + 1e-9)) << i;       // and not much more
+    // The in-sphere test against the exact kernel's bounded one, for points at the sphere's
+    // rounding distance from it (and on it: the vertices), with the cell positively oriented.
+    if (orientation(p) == CGAL::NEGATIVE) std::swap(p[2], p[3]);
+    // Near a vertex, moved by 10^-3 to 10^-17 in a random direction: both sides of the sphere.
+    for (int j = 0; j < 40; ++j) {
+      Point3 q = p[j % 4];
+      if (j >= 4) {
+        const double e = std::pow(10.0, -3 - (j % 15));
+        q = {q.x + e * u(rng), q.y + e * u(rng), q.z + e * u(rng)};
+      }
+      const bool want = CGAL::side_of_bounded_sphere(exact_point(p[0]), exact_point(p[1]), exact_point(p[2]),
+                                                     exact_point(p[3]), exact_point(q)) != CGAL::ON_UNBOUNDED_SIDE;
+      EXPECT_EQ(detail::in_or_on_sphere(p[0], p[1], p[2], p[3], q), want) << i << " " << j;
+      ++(want ? in : out);
+    }
   }
+  EXPECT_GT(in, 2000);  // the test sees both sides
+  EXPECT_GT(out, 2000);
 }
 
 TEST(HullFacetSide, PlacesPointsAsCgalTestsAnInfiniteCell) {
