@@ -7,8 +7,9 @@
 // certified triangulation (tile_delaunay.h) of each tile named by `--tile G` (grid ids, as
 // `--progress` and the tile store name them) and of the K tiles with the most points. Prints one
 // line a tile: owned and held points, the needed ones per owned point (the vertices of the cells
-// it must know: held minus needed is what the fetch rule took in vain), halo rounds, the first
-// halo width, seconds. `--every K`
+// it must know: held minus needed is what the fetch rule took in vain), the tiles its held points
+// come from (what per-tile point files would have it read), halo rounds, the first halo width,
+// seconds. `--every K`
 // adds every K-th non-empty tile in grid order (a sample of the run's tiles). No global
 // triangulation is built, so a tile of a 2·10^7-point run is probed in seconds. Tiles run one at
 // a time, so the seconds of one tile are its own; with `--together` they run tile-parallel on T
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "%s: %zu points, grid %d x %d x %d of side %g\n", input.c_str(), points.size(), grid.dims[0],
                grid.dims[1], grid.dims[2], grid.side);
-  std::printf("tile\towned\theld\theld_per_owned\tneeded_per_owned\trounds\tinitial_halo\tseconds\n");
+  std::printf("tile\towned\theld\theld_per_owned\tneeded_per_owned\tsource_tiles\trounds\tinitial_halo\tseconds\n");
   std::mutex print;
   double total = 0;  // the tiles' own seconds
   std::size_t owned_total = 0;
@@ -128,11 +129,15 @@ int main(int argc, char** argv) {
     const TileDelaunay td = certified_tile_delaunay(points, index, grid.tile_box(g), owned[g], -1, rounds);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::size_t needed = needed_vertices(td);
+    std::vector<std::uint32_t> sources;  // the tiles that own the held points
+    for (VertexId v : td.global) sources.push_back(grid.tile_of(points[v]));
+    std::sort(sources.begin(), sources.end());
+    sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
     const std::lock_guard<std::mutex> lock(print);
     total += seconds, owned_total += owned[g].size();
-    std::printf("%u\t%zu\t%zu\t%.2f\t%.2f\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
-                double(td.global.size()) / double(owned[g].size()), double(needed) / double(owned[g].size()), td.rounds,
-                td.initial_halo, seconds);
+    std::printf("%u\t%zu\t%zu\t%.2f\t%.2f\t%zu\t%d\t%.4g\t%.2f\n", g, owned[g].size(), td.global.size(),
+                double(td.global.size()) / double(owned[g].size()), double(needed) / double(owned[g].size()),
+                sources.size(), td.rounds, td.initial_halo, seconds);
     std::fflush(stdout);
   };
   const auto start = std::chrono::steady_clock::now();
