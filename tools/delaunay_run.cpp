@@ -108,6 +108,14 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
       std::fprintf(stderr, "ishape: tiles: %s (at %.1f s, %.0f MB in use, peak so far %.0f MB)\n", phase, s,
                    double(current_rss_bytes()) / 1e6, double(peak_rss_bytes()) / 1e6);
     };
+  if (show_progress(common))
+    options.step_progress = [&](const char* step, std::size_t done, std::size_t total) {
+      const auto now = std::chrono::steady_clock::now();
+      if (done != total && now - last < std::chrono::seconds(1)) return;
+      last = now;
+      std::fprintf(stderr, "ishape: tiles: %s: tiles %zu/%zu, %.0f MB in use\n", step, done, total,
+                   double(current_rss_bytes()) / 1e6);
+    };
   timer.start("tiles");
   const TileGrid grid = make_tile_grid(bounding_box(points.points), tile_size);
   if (kind == Bc0Kind::greedy && grid.size() > 1)

@@ -52,7 +52,7 @@ SureBall sure_circumball(const Point3& p0, const Point3& p1, const Point3& p2, c
 
 // The oriented test, not side_of_bounded_sphere: Epick filters it statically (a floating-point
 // error bound, no interval arithmetic), and for a positively oriented cell the two agree.
-// Session 20: the bounded test's interval filter was 2-4% of a tile's time.
+// Session 20: the bounded test's interval filter was about 3% of a tile's time.
 bool in_or_on_sphere(const Point3& p0, const Point3& p1, const Point3& p2, const Point3& p3, const Point3& q) {
   return CGAL::side_of_oriented_sphere(epick(p0), epick(p1), epick(p2), epick(p3), epick(q)) != CGAL::ON_NEGATIVE_SIDE;
 }

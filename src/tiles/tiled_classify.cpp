@@ -162,7 +162,17 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   int in_flight = run_threads();
   if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
   tbb::task_arena arena(in_flight);
-
+  // for_each_tile, telling options.step_progress as each tile ends.
+  auto each_tile = [&](const char* step, auto&& body) {
+    std::mutex progress_mutex;
+    std::size_t done = 0;
+    for_each_tile(arena, nt, [&](std::size_t i) {
+      body(i);
+      if (!options.step_progress) return;
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.step_progress(step, ++done, nt);
+    });
+  };
 
   // 1: pieces, the facets shared with other tiles' cells, and the questions for their owners.
   // Each tile's pieces per cell are kept for step 2 (in its pieces file with a store), so that
@@ -171,7 +181,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   std::vector<std::vector<std::pair<Triple, std::uint32_t>>> shared(nt);  // (facet, local piece)
   std::vector<std::vector<std::uint32_t>> infinite(nt);                   // local pieces
   std::vector<std::vector<Request>> asked(nt);                            // by the asking tile
-  for_each_tile(arena, nt, [&](std::size_t i) {
+  each_tile("classification, pass 1 of 3", [&](std::size_t i) {
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
@@ -225,7 +235,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     std::vector<Request>().swap(asked[i]);
   }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order
-  for_each_tile(arena, nt, [&](std::size_t i) {
+  each_tile("classification, pass 2 of 3", [&](std::size_t i) {
     Tile& t = tiles[i];
     std::vector<std::uint32_t> piece;
     piece.swap(t.cell_piece);
@@ -280,7 +290,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   CompactSets deflated(points.size());
   std::vector<bool> involved(points.size(), false);
   std::mutex components_mutex;
-  for_each_tile(arena, nt, [&](std::size_t i) {
+  each_tile("classification, pass 3 of 3", [&](std::size_t i) {
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));

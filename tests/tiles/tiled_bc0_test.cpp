@@ -196,11 +196,24 @@ TEST(TiledBc0, DefaultTileSizeKeepsEveryTileWithinItsPointsAndFlightBytesBoundTh
   o.tile_size = default_tile_size(points, 700);
   o.flight_bytes = 1;  // less than any tile: one at a time
   o.classify = true;    // the closure and the classification claim the budget too
+  std::vector<std::pair<std::string, std::size_t>> steps;  // (step, tiles done) as told
+  o.step_progress = [&](const char* step, std::size_t done, std::size_t total) {
+    EXPECT_GT(total, 1u);
+    steps.push_back({step, done});
+  };
   const TiledBc0 tiled = [&] {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
     return tiled_local_bc0(points, o);
   }();
   EXPECT_EQ(tiled.tiles_in_flight, 1);
+  // Each of the classification's passes tells every tile once, in order, the passes one after
+  // the other.
+  ASSERT_EQ(steps.size(), 3 * tiled.tiles);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_EQ(steps[k].first, "classification, pass " + std::to_string(k / tiled.tiles + 1) + " of 3") << k;
+    EXPECT_EQ(steps[k].second, k % tiled.tiles + 1) << k;
+  }
+  o.step_progress = {};
   EXPECT_LE(tiled.largest_tile, 700u);
   const Reference ref = one_global_run(points);
   const auto& one_tile = ref.bc0;

@@ -35,6 +35,10 @@ struct TilingOptions {
   // Called as each phase after the triangulations begins: "kruskal", "closure", "gathering",
   // "classification" (for progress lines).
   std::function<void(const char* phase)> phase_started;
+  // Called after each tile of the classification's three passes over the tiles (step
+  // "classification, pass 1 of 3" and so on; from worker threads, one call at a time), so that a
+  // long run is not silent there: at 2·10^7 points they take minutes.
+  std::function<void(const char* step, std::size_t tiles_done, std::size_t tiles)> step_progress;
   // > 0: the tiles processed at once are as many as fit in this many bytes by the estimate
   // kTileBytesPerOwnedPoint × the largest tile's owned points (at least one, at most the threads),
   // and while they run, their held points (kTileBytesPerHeldPoint each) share it: a tile whose
