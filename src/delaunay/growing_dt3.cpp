@@ -40,6 +40,7 @@ Point3 to_point(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 struct GrowingDt3::Impl {
   Dt dt;
   std::vector<std::pair<Dt::Vertex_handle, bool>> needed;  // (vertex, settled: all its needed cells final)
+  VertexId least_needed = kNone;  // the smallest id of a needed vertex
   std::uint32_t pass = 0;
   bool walked = false;                   // open_cells() has walked every needed star once
   std::vector<Dt::Vertex_handle> fresh;  // inserted since
@@ -86,7 +87,7 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
   if (impl_->walked) throw std::logic_error("GrowingDt3::insert: needed vertices after open_cells()");
   impl_->needed.clear();
   for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
-    if (v->info().needed) impl_->needed.emplace_back(v, false);
+    if (v->info().needed) impl_->needed.emplace_back(v, false), impl_->least_needed = std::min(impl_->least_needed, v->info().id);
 }
 
 int GrowingDt3::dimension() const { return impl_->dt.dimension(); }
@@ -187,6 +188,7 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
   auto apex_needed = [&](Dt::Cell_handle c, int j, int k) {
     const Dt::Vertex_handle b = c->vertex(j), d = c->vertex(k);
     const VertexId lo = std::min(id(b), id(d));
+    if (lo <= least_needed) return false;  // no needed vertex below it at all: no ring to walk
     auto ring = dt.incident_cells(c, j, k), done = ring;
     do {
       for (int m = 0; m < 4; ++m) {
