@@ -89,12 +89,17 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   options.flight_bytes = plan.flight_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
+  // A progress line at most once a second, and always the last of a pass.
+  auto due = [&](std::size_t done, std::size_t total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (done != total && now - last < std::chrono::seconds(1)) return false;
+    last = now;
+    return true;
+  };
   if (show_progress(common))
     options.progress = [&](std::size_t done, std::size_t total, std::size_t points_done) {
-      const auto now = std::chrono::steady_clock::now();
-      if (done != total && now - last < std::chrono::seconds(1)) return;
-      last = now;
-      const double s = std::chrono::duration<double>(now - begin).count();
+      if (!due(done, total)) return;
+      const double s = std::chrono::duration<double>(last - begin).count();
       if (points_done == 0)  // only tiles resumed from the work directory so far: no rate to give
         std::fprintf(stderr, "ishape: tiles %zu/%zu, read back from the work directory, %.0f MB in use\n", done,
                      total, double(current_rss_bytes()) / 1e6);
@@ -110,9 +115,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     };
   if (show_progress(common))
     options.step_progress = [&](const char* step, std::size_t done, std::size_t total) {
-      const auto now = std::chrono::steady_clock::now();
-      if (done != total && now - last < std::chrono::seconds(1)) return;
-      last = now;
+      if (!due(done, total)) return;
       std::fprintf(stderr, "ishape: tiles: %s: tiles %zu/%zu, %.0f MB in use\n", step, done, total,
                    double(current_rss_bytes()) / 1e6);
     };
