@@ -1,7 +1,7 @@
 // ishape_probe_tiles: certify chosen tiles of a tiled run alone, to measure one tile's work.
 //
 //   ishape_probe_tiles IN --tile-size S [--tile G]... [--largest K] [--every K] [--threads T]
-//                      [--together] [--fallback P,I,L]
+//                      [--together] [--fallback P,I,L] [--forest BYTES]
 //
 // Reads IN (canonical points, as `ishape bc0` does), lays the same tile grid, and builds the
 // certified triangulation (tile_delaunay.h) of each tile named by `--tile G` (grid ids, as
@@ -18,6 +18,9 @@
 // `--fallback` sets the rounds of HaloRounds (tile_delaunay.h); `--fallback 16,1000,48` is the
 // certification of sessions 8-13 (the halo box doubling from round 48).
 // Session 14 used it on the tile that made the 2·10^7 run's memory peak (docs/tiles.md).
+// `--forest B` searches a k-d tree per tile (as `ishape bc0` does since session 21) with B bytes
+// of its pages in memory at once (0: never dropped) instead of one tree over all points, and
+// prints how many pages were gathered.
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -27,6 +30,8 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
   std::vector<int> fallback;
   std::size_t every = 0;
   bool together = false;
+  long long forest = -1;
   app.add_option("input", input, "3D points (any format ishape reads)")->required();
   app.add_option("--tile-size", tile_size, "side of the tile grid's cubes")->required()->check(CLI::PositiveNumber);
   app.add_option("--tile", chosen, "a tile's grid id (repeatable)");
@@ -76,6 +82,7 @@ int main(int argc, char** argv) {
   app.add_option("--fallback", fallback, "the rounds P,I,L of HaloRounds (default: the product's)")
       ->delimiter(',')
       ->expected(3);
+  app.add_option("--forest", forest, "a k-d tree per tile, this many bytes of them at once (0: all)");
   app.add_option("--threads", threads, "threads for the k-d tree's construction")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (chosen.empty() && largest == 0 && every == 0) {
@@ -98,10 +105,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::span<const Point3> points = set.points;
-  const PointIndex index(points);
-  const TileGrid grid = make_tile_grid(index.box(), tile_size);
+  const TileGrid grid = make_tile_grid(bounding_box(points), tile_size);
   std::vector<std::vector<VertexId>> owned(grid.size());
   for (VertexId v = 0; v < VertexId(points.size()); ++v) owned[grid.tile_of(points[v])].push_back(v);
+  std::vector<std::span<const VertexId>> groups;
+  for (const auto& o : owned)
+    if (!o.empty()) groups.push_back(o);
+  std::optional<PointIndex> index_storage;
+  if (forest >= 0) index_storage.emplace(points, groups, std::size_t(forest));
+  else index_storage.emplace(points);
+  const PointIndex& index = *index_storage;
   for (std::uint32_t g : chosen)
     if (g >= grid.size() || owned[g].empty()) {
       std::fprintf(stderr, "ishape_probe_tiles: tile %u is %s\n", g, g >= grid.size() ? "not in the grid" : "empty");
@@ -150,5 +163,12 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "%zu tiles, %zu owned points, %.2f s of tiles, %.2f s wall on %d threads%s: %.0f owned points/s\n",
                chosen.size(), owned_total, total, wall, threads, together ? " (together)" : "", double(owned_total) / wall);
+  if (forest >= 0) {
+    const PointIndex::CacheStats c = index.cache_stats();
+    std::fprintf(stderr, "forest: %zu pages gathered, %zu points in them (%.2f per owned point probed), "
+                 "at most %.1f MB of pages at once beside %.1f MB of trees\n", c.pages_gathered, c.points_gathered,
+                 double(c.points_gathered) / double(std::max<std::size_t>(owned_total, 1)), double(c.peak_bytes) / 1e6,
+                 double(c.resident_bytes) / 1e6);
+  }
   return 0;
 }

@@ -87,6 +87,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   options.keep_cells = stitch;
   options.classify = classify || !stitch;
   options.flight_bytes = plan.flight_bytes;
+  options.index_cache_bytes = plan.index_cache_bytes;
   const auto begin = std::chrono::steady_clock::now();
   auto last = begin;
   // A progress line at most once a second, and always the last of a pass.
@@ -175,7 +176,11 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"closure_messages", tiled.messages},
                 {"closure_edge_scans", tiled.closure_edge_scans},
                 {"closure_work_relative_to_one_tile",
-                 tiled.bc0_edges ? double(tiled.closure_edge_scans) / double(tiled.bc0_edges) : 1.0}};
+                 tiled.bc0_edges ? double(tiled.closure_edge_scans) / double(tiled.bc0_edges) : 1.0},
+                {"index_pages_gathered", tiled.index_pages_gathered},
+                {"index_points_gathered_per_point", double(tiled.index_points_gathered) / double(points.points.size())},
+                {"index_peak_bytes", tiled.index_peak_bytes},
+                {"index_tree_bytes", tiled.index_resident_bytes}};
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& [name, s] : tiled.phase_seconds) phases[name] = s;
   run.tiling["phase_seconds"] = phases;

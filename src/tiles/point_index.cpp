@@ -1,11 +1,14 @@
 #include "ishape/tiles/point_index.h"
 
 #include <nanoflann.hpp>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 namespace ishape {
 
@@ -76,14 +79,62 @@ struct PointIndex::Tree {
     VertexId id;
   };
   std::vector<Node> nodes;
-  std::vector<Entry> entries;
+  std::vector<Entry> entries;  // empty in a forest: its pages hold them
+  // In a forest: the ids in leaf order, the first entry of each page (a subtree of at most
+  // kPagePoints points whose parent has more, in preorder, so ascending), and the forest.
+  static constexpr std::uint32_t kPagePoints = 2048;
+  std::vector<VertexId> ids;
+  std::vector<std::uint32_t> page_begin;
+  Forest* forest = nullptr;
+  std::uint32_t first_page = 0;  // the forest's index of its first page
+  // Entries [begin, …) of the page a query is in: data[i − begin] is entry i (none above pages).
+  struct Page {
+    const Entry* data = nullptr;
+    std::uint32_t begin = 0;
+  };
 
   explicit Tree(std::span<const Point3> points) {
     entries.resize(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) entries[i] = {points[i], VertexId(i)};
-    if (points.empty()) return;
-    nodes.resize(node_count(std::uint32_t(points.size())));
-    build(0, 0, std::uint32_t(points.size()));
+    build_nodes();
+  }
+  Tree(std::span<const Point3> points, std::span<const VertexId> ids) {  // over these points only
+    entries.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) entries[i] = {points[ids[i]], ids[i]};
+    build_nodes();
+  }
+  void build_nodes() {
+    if (entries.empty()) return;
+    nodes.resize(node_count(std::uint32_t(entries.size())));
+    build(0, 0, std::uint32_t(entries.size()));
+  }
+  std::size_t bytes() const {
+    return entries.size() * sizeof(Entry) + nodes.size() * sizeof(Node) + ids.size() * sizeof(VertexId) +
+           page_begin.size() * sizeof(std::uint32_t);
+  }
+  // Keeps the nodes and the ids in leaf order, and drops the entries: a forest's pages gather
+  // them again from the points (Forest::page).
+  void to_pages(Forest* f, std::uint32_t first) {
+    forest = f, first_page = first;
+    ids.resize(entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i) ids[i] = entries[i].id;
+    std::vector<Entry>().swap(entries);
+    if (!nodes.empty()) collect_pages(0);
+  }
+  void collect_pages(std::uint32_t at) {
+    const Node& node = nodes[at];
+    if (node.end - node.begin <= kPagePoints) {
+      page_begin.push_back(node.begin);
+      return;
+    }
+    collect_pages(at + 1), collect_pages(node.right);
+  }
+  // The page of a page root (a node of at most kPagePoints below one of more).
+  std::uint32_t page_of(const Node& root) const {
+    return std::uint32_t(std::lower_bound(page_begin.begin(), page_begin.end(), root.begin) - page_begin.begin());
+  }
+  std::uint32_t page_end(std::uint32_t page) const {
+    return page + 1 < page_begin.size() ? page_begin[page + 1] : std::uint32_t(ids.size());
   }
 
   // Nodes of the subtree over m points.
@@ -240,12 +291,14 @@ struct PointIndex::Tree {
   // The k nearest among the points within r2 that accept takes (asked only of points that could
   // still enter the k best).
   void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Best& best,
-                        bool (*accept)(void*, VertexId), void* f, const Box3* skip) const {
+                        bool (*accept)(void*, VertexId), void* f, const Box3* skip, Page page) const {
     const Node& node = nodes[at];
     if (skip && skip->contains(node.box)) return;
+    std::shared_ptr<const std::vector<Entry>> entered;  // the page, while the query is in it
+    if (!page.data && node.end - node.begin <= kPagePoints) entered = enter_page(node, page);
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const Entry& x = entries[i];
+        const Entry& x = page.data[i - page.begin];
         const double d = distance2(x.p, c);
         if (d <= r2 && d <= best.worst() && !(skip && skip->contains(x.p)) && accept(f, x.id)) best.offer(d, x.id);
       }
@@ -256,9 +309,10 @@ struct PointIndex::Tree {
     const double da = lower_bound2(nodes[a], c, c_max, limit), db = lower_bound2(nodes[b], c, c_max, limit);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip);
-    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip);
+    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip, page);
+    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip, page);
   }
+  inline std::shared_ptr<const std::vector<Entry>> enter_page(const Node& root, Page& page) const;
 
   // Whether a node with this bound is entered now: unless the bound leaves it out, so a NaN (a
   // degenerate query's arithmetic) enters it.
@@ -266,12 +320,14 @@ struct PointIndex::Tree {
     return !(bound == std::numeric_limits<double>::infinity() || bound > s.limit());
   }
 
-  bool search(std::uint32_t at, Search& s, const Box3* skip) const {  // true: ended
+  bool search(std::uint32_t at, Search& s, const Box3* skip, Page page) const {  // true: ended
     const Node& node = nodes[at];
     if (skip && skip->contains(node.box)) return false;
+    std::shared_ptr<const std::vector<Entry>> entered;
+    if (!page.data && node.end - node.begin <= kPagePoints) entered = enter_page(node, page);
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        const Entry& x = entries[i];
+        const Entry& x = page.data[i - page.begin];
         if (!(skip && skip->contains(x.p)) && s.visit(x.id, x.p)) return true;
       }
       return false;
@@ -280,10 +336,182 @@ struct PointIndex::Tree {
     auto bound = [&](const Node& n) { return s.bound(n.box, widen(n.n), n.lo, n.hi); };
     double b_first = bound(nodes[first]), b_second = bound(nodes[second]);
     if (b_second < b_first) std::swap(first, second), std::swap(b_first, b_second);
-    if (enter(b_first, s) && search(first, s, skip)) return true;  // the limit may fall meanwhile
-    return enter(b_second, s) && search(second, s, skip);
+    if (enter(b_first, s) && search(first, s, skip, page)) return true;  // the limit may fall meanwhile
+    return enter(b_second, s) && search(second, s, skip, page);
   }
 };
+
+// The forest: a k-d tree per group (a tile's own points) under a tree of the groups' tight boxes,
+// in preorder like the trees' nodes. A query walks the groups' tree as it walks a k-d tree's
+// upper nodes and, in a group, that group's tree, with the same bounds and the same k best, so it
+// answers as one tree over all points would (a search may visit points in another order). The
+// trees keep their nodes and ids (about 15 bytes a point); the copies of the points, 32 bytes a
+// point, are gathered a page at a time (a subtree of at most 2 048 points) when a query first
+// reaches one of its leaves, and dropped least recently used first past the cache's bytes.
+struct PointIndex::Forest {
+  struct Group {  // a node of the groups' tree
+    Box3 box;
+    std::uint32_t right = 0;     // the right child; 0 for a leaf (one group)
+    std::uint32_t group = 0;     // for a leaf
+  };
+  struct Slot {  // one page's entries, when gathered
+    std::atomic<std::shared_ptr<const std::vector<Tree::Entry>>> entries;
+    std::atomic<std::uint64_t> last_use = 0;
+    std::mutex gathering;
+    const Tree* tree = nullptr;
+    std::uint32_t page = 0;  // in its tree
+  };
+  std::span<const Point3> points;
+  std::vector<std::unique_ptr<Tree>> trees;  // per group
+  std::vector<Group> nodes;
+  std::unique_ptr<Slot[]> slots;  // per page of all trees
+  std::size_t pages = 0;
+  std::size_t resident = 0;  // the trees' nodes and ids, and the slots
+  std::size_t cache_bytes;
+  std::atomic<std::uint64_t> clock = 0;  // ticks at each gathering
+  std::atomic<std::size_t> in_memory = 0, peak = 0, gathered = 0, points_gathered = 0;
+  std::mutex dropping;
+
+  Forest(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups, std::size_t cache_bytes)
+      : points(points), trees(groups.size()), cache_bytes(cache_bytes) {
+    tbb::parallel_for(std::size_t(0), groups.size(), [&](std::size_t i) {
+      trees[i] = std::make_unique<Tree>(points, groups[i]);
+      trees[i]->to_pages(this, 0);
+    });
+    for (const auto& t : trees) t->first_page = std::uint32_t(pages), pages += t->page_begin.size();
+    slots.reset(new Slot[pages]);
+    for (const auto& t : trees)
+      for (std::uint32_t k = 0; k < t->page_begin.size(); ++k) slots[t->first_page + k].tree = t.get(), slots[t->first_page + k].page = k;
+    for (const auto& t : trees) resident += t->bytes();
+    resident += pages * sizeof(Slot);
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t i = 0; i < trees.size(); ++i)
+      if (!trees[i]->nodes.empty()) order.push_back(i);
+    if (!order.empty()) {
+      nodes.resize(2 * order.size() - 1);
+      build(0, order, 0, std::uint32_t(order.size()));
+    }
+  }
+
+  const Box3& box_of(std::uint32_t g) const { return trees[g]->nodes[0].box; }
+
+  // Halves the groups at the median of their boxes' centres along the widest spread.
+  void build(std::uint32_t at, std::vector<std::uint32_t>& order, std::uint32_t b, std::uint32_t e) {
+    const double inf = std::numeric_limits<double>::infinity();
+    Box3 box{{inf, inf, inf}, {-inf, -inf, -inf}}, centres = box;
+    for (std::uint32_t i = b; i < e; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const Box3& g = box_of(order[i]);
+        const double c = 0.5 * (g.lo[k] + g.hi[k]);
+        box.lo[k] = std::min(box.lo[k], g.lo[k]), box.hi[k] = std::max(box.hi[k], g.hi[k]);
+        centres.lo[k] = std::min(centres.lo[k], c), centres.hi[k] = std::max(centres.hi[k], c);
+      }
+    nodes[at].box = box;
+    if (e - b == 1) {
+      nodes[at].group = order[b];
+      return;
+    }
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (centres.hi[k] - centres.lo[k] > centres.hi[axis] - centres.lo[axis]) axis = k;
+    const std::uint32_t mid = b + (e - b) / 2;
+    std::nth_element(order.begin() + b, order.begin() + mid, order.begin() + e, [&](std::uint32_t u, std::uint32_t v) {
+      const double cu = box_of(u).lo[axis] + box_of(u).hi[axis], cv = box_of(v).lo[axis] + box_of(v).hi[axis];
+      return cu < cv || (cu == cv && u < v);
+    });
+    const std::uint32_t right = at + 2 * (mid - b);  // the left subtree has 2 (mid − b) − 1 nodes
+    nodes[at].right = right;
+    build(at + 1, order, b, mid);
+    build(right, order, mid, e);
+  }
+
+  std::shared_ptr<const std::vector<Tree::Entry>> page(const Tree& tree, std::uint32_t page) {
+    Slot& s = slots[tree.first_page + page];
+    if (auto e = s.entries.load()) {
+      s.last_use.store(clock.load(std::memory_order_relaxed), std::memory_order_relaxed);
+      return e;
+    }
+    std::shared_ptr<const std::vector<Tree::Entry>> e;
+    std::size_t now = 0;
+    {
+      const std::lock_guard<std::mutex> lock(s.gathering);  // one gathering per page at a time
+      if ((e = s.entries.load())) return e;
+      const std::uint32_t b = tree.page_begin[page], end = tree.page_end(page);
+      auto v = std::make_shared<std::vector<Tree::Entry>>(end - b);
+      for (std::uint32_t i = b; i < end; ++i) (*v)[i - b] = {points[tree.ids[i]], tree.ids[i]};
+      e = std::move(v);
+      s.last_use = ++clock;
+      s.entries.store(e);
+      ++gathered, points_gathered += end - b;
+      now = in_memory += bytes(*e);
+    }
+    for (std::size_t was = peak.load(); now > was && !peak.compare_exchange_weak(was, now);) {
+    }
+    // Not under the page's lock: the drop takes the lock of each page it drops.
+    if (cache_bytes > 0 && now > cache_bytes) drop_least_recent(tree.first_page + page);
+    return e;
+  }
+  static std::size_t bytes(const std::vector<Tree::Entry>& e) { return e.size() * sizeof(Tree::Entry); }
+
+  // Drops pages, least recently used first, until those in memory fill three quarters of the
+  // cache (so that drops come in batches); never `keep`. A query in a dropped page keeps it until
+  // it leaves the page.
+  void drop_least_recent(std::size_t keep) {
+    const std::lock_guard<std::mutex> lock(dropping);
+    std::vector<std::pair<std::uint64_t, std::size_t>> in;
+    for (std::size_t k = 0; k < pages; ++k)
+      if (k != keep && slots[k].entries.load()) in.push_back({slots[k].last_use.load(), k});
+    std::sort(in.begin(), in.end());
+    for (const auto& [use, k] : in) {
+      if (in_memory.load() <= cache_bytes / 4 * 3) break;
+      Slot& s = slots[k];
+      const std::lock_guard<std::mutex> gathering(s.gathering);
+      if (auto e = s.entries.exchange(nullptr)) in_memory -= bytes(*e);
+    }
+  }
+
+  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Tree::Best& best,
+                        bool (*accept)(void*, VertexId), void* f, const Box3* skip) {
+    const Group& node = nodes[at];
+    if (skip && skip->contains(node.box)) return;
+    if (node.right == 0) {
+      const Tree& t = *trees[node.group];
+      const double limit = std::min(r2, best.worst());
+      if (Tree::lower_bound2(t.nodes[0], c, c_max, limit) <= limit)
+        t.nearest_accepted(0, c, c_max, r2, best, accept, f, skip, {});
+      return;
+    }
+    const std::uint32_t a = at + 1, b = node.right;
+    const double da = PointIndex::box_distance2(nodes[a].box, c), db = PointIndex::box_distance2(nodes[b].box, c);
+    const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
+    const double d_first = std::min(da, db), d_second = std::max(da, db);
+    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip);
+    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip);
+  }
+
+  bool search(std::uint32_t at, Search& s, const Box3* skip) {  // true: ended
+    const Group& node = nodes[at];
+    if (skip && skip->contains(node.box)) return false;
+    if (node.right == 0) {
+      const Tree& t = *trees[node.group];
+      const Tree::Node& root = t.nodes[0];
+      return Tree::enter(s.bound(root.box, Tree::widen(root.n), root.lo, root.hi), s) && t.search(0, s, skip, {});
+    }
+    std::uint32_t first = at + 1, second = node.right;
+    double b_first = s.bound(nodes[first].box), b_second = s.bound(nodes[second].box);
+    if (b_second < b_first) std::swap(first, second), std::swap(b_first, b_second);
+    if (Tree::enter(b_first, s) && search(first, s, skip)) return true;
+    return Tree::enter(b_second, s) && search(second, s, skip);
+  }
+};
+
+std::shared_ptr<const std::vector<PointIndex::Tree::Entry>> PointIndex::Tree::enter_page(const Node& root,
+                                                                                        Page& page) const {
+  const std::uint32_t k = page_of(root);
+  auto e = forest->page(*this, k);
+  page = {e->data(), page_begin[k]};
+  return e;
+}
 
 PointIndex::~PointIndex() = default;
 
@@ -308,17 +536,28 @@ std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t
 std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, double r2, std::size_t k, VertexId* ids,
                                                 double* d2, bool (*accept)(void*, VertexId), void* f,
                                                 const Box3* skip) const {
-  if (k == 0 || tree_->nodes.empty()) return 0;
   Tree::Best best{k, 0, ids, d2};
   const double c_max = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])});
-  if (Tree::lower_bound2(tree_->nodes[0], c, c_max, r2) <= r2) tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
+  if (forest_) {
+    if (k > 0 && !forest_->nodes.empty() && box_distance2(forest_->nodes[0].box, c) <= r2)
+      forest_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
+    return best.size;
+  }
+  if (k == 0 || tree_->nodes.empty()) return 0;
+  if (Tree::lower_bound2(tree_->nodes[0], c, c_max, r2) <= r2)
+    tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip, {tree_->entries.data(), 0});
   return best.size;
 }
 
 void PointIndex::search(Search& s, const Box3* skip) const {
+  if (forest_) {
+    if (!forest_->nodes.empty() && Tree::enter(s.bound(forest_->nodes[0].box), s)) forest_->search(0, s, skip);
+    return;
+  }
   if (tree_->nodes.empty()) return;
   const Tree::Node& root = tree_->nodes[0];
-  if (Tree::enter(s.bound(root.box, Tree::widen(root.n), root.lo, root.hi), s)) tree_->search(0, s, skip);
+  if (Tree::enter(s.bound(root.box, Tree::widen(root.n), root.lo, root.hi), s))
+    tree_->search(0, s, skip, {tree_->entries.data(), 0});
 }
 
 std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, VertexId* ids, double* d2,
@@ -329,6 +568,18 @@ std::size_t PointIndex::nearest(const std::array<double, 3>& c, std::size_t k, V
 PointIndex::PointIndex(std::span<const Point3> points) {
   box_ = bounding_box(points);
   tree_ = std::make_unique<Tree>(points);
+}
+
+PointIndex::PointIndex(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups,
+                       std::size_t cache_bytes)
+    : forest_(std::make_unique<Forest>(points, groups, cache_bytes)) {
+  const double inf = std::numeric_limits<double>::infinity();
+  box_ = forest_->nodes.empty() ? Box3{{inf, inf, inf}, {-inf, -inf, -inf}} : forest_->nodes[0].box;
+}
+
+PointIndex::CacheStats PointIndex::cache_stats() const {
+  if (!forest_) return {};
+  return {forest_->gathered.load(), forest_->points_gathered.load(), forest_->peak.load(), forest_->resident};
 }
 
 double PointIndex::box_distance2(const Box3& b, const std::array<double, 3>& c) {

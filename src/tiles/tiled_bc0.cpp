@@ -169,17 +169,6 @@ std::uint64_t closure_bytes(const Tile& t) {
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
   TiledBc0 r;
-  // The k-d tree over all points serves the triangulations only (41-46 bytes a point). A
-  // resumed run builds it only when a tile has to be triangulated (one thread builds it then).
-  std::optional<PointIndex> index;
-  std::once_flag index_built;
-  if (!(options.store && options.resume)) index.emplace(points);
-  auto point_index = [&]() -> const PointIndex& {
-    std::call_once(index_built, [&] {
-      if (!index) index.emplace(points);
-    });
-    return *index;
-  };
   r.grid = make_tile_grid(bounding_box(points), options.tile_size);
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
   std::vector<Tile> tiles;
@@ -190,6 +179,20 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     tiles[slot[g]].owned.push_back(v);  // ascending
   }
   r.tiles = tiles.size();
+  // The points' index serves the triangulations only: a k-d tree per tile over its owned points,
+  // whose copies of the points are gathered page by page as the searches reach them and dropped
+  // past options.index_cache_bytes (one tree over all points held 41-46 bytes a point for the
+  // whole phase, this about 15 and the pages). A resumed run builds it only when a tile has to be
+  // triangulated.
+  std::vector<std::span<const VertexId>> groups;
+  for (const Tile& t : tiles) groups.push_back(t.owned);
+  std::optional<PointIndex> index;
+  std::once_flag index_built;
+  auto point_index = [&]() -> const PointIndex& {
+    std::call_once(index_built, [&] { index.emplace(points, groups, options.index_cache_bytes); });
+    return *index;
+  };
+  if (!(options.store && options.resume)) point_index();
   const OwnerOf tile_of{r.grid, slot, points};
   for (const Tile& t : tiles) r.largest_tile = std::max(r.largest_tile, t.owned.size());
   // Tiles in flight: TBB's threads, or fewer when their estimated memory must fit flight_bytes.
@@ -285,6 +288,11 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   for (const Tile& t : tiles)
     r.halo_rounds.push_back(t.td.rounds), r.local_points += t.held, r.most_held = std::max(r.most_held, t.held);
   r.resumed = resumed, r.recomputed = recomputed;
+  if (index) {
+    const PointIndex::CacheStats stats = index->cache_stats();
+    r.index_pages_gathered = stats.pages_gathered, r.index_points_gathered = stats.points_gathered;
+    r.index_peak_bytes = stats.peak_bytes, r.index_resident_bytes = stats.resident_bytes;
+  }
   index.reset();
   for (Tile& t : tiles) t.owned_count = t.owned.size(), std::vector<VertexId>().swap(t.owned);  // 4 bytes a point
 

@@ -1,15 +1,17 @@
 // The point index the tiles fetch from, against brute force: the points in a box, nearest points with and without a
 // skipped box, the nearest points a filter accepts within a radius, and the branch-and-bound search (a hull facet's best
 // neighbour beyond its plane; every point beyond a plane; stopping early); a tree independent of the number of threads
-// that built it.
+// that built it; the tiles' forest of trees with pages, which answers as the one tree does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <span>
 #include <vector>
 
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "ishape/tiles/point_index.h"
@@ -311,6 +313,94 @@ TEST(PointIndex, TheTreeDoesNotDependOnTheThreadsThatBuiltIt) {
   });
   EXPECT_GT(visits[0].size(), 1000u);
   EXPECT_EQ(visits[0], visits[1]);  // the tree's order
+}
+
+
+// The tiles' index: a k-d tree per group (here the octants of a grid, as tiles), whose pages of
+// points are gathered when a query reaches them and dropped past the cache. Whatever the cache
+// (never dropped; one byte, so that every gathering drops the others; a few pages), and with
+// two threads asking at once, every answer is the one tree's: nearest with and without a
+// skipped box, nearest accepted within a radius, the points of a box, the least value beyond a
+// plane.
+TEST(PointIndex, AForestOfTilesAnswersAsOneTreeWhateverItsCacheAndThreads) {
+  const std::vector<Point3> p = cloud(30000, 37);
+  const PointIndex one(p);
+  std::vector<std::vector<VertexId>> octant(27);
+  auto cell = [](double x) { return x < -0.3 ? 0 : x < 0.4 ? 1 : 2; };
+  for (VertexId v = 0; v < p.size(); ++v) octant[cell(p[v].x) * 9 + cell(p[v].y) * 3 + cell(p[v].z)].push_back(v);
+  std::vector<std::span<const VertexId>> groups;
+  for (const auto& o : octant)
+    if (!o.empty()) groups.push_back(o);
+  const Box3 skip{{-0.3, -0.2, -0.4}, {0.25, 0.5, 0.1}};
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Answer {
+    std::vector<VertexId> nearest, skipped, accepted, in_box;
+    VertexId best = kNone;
+    bool operator==(const Answer&) const = default;
+  };
+  auto ask = [&](const PointIndex& index, int q) {
+    std::mt19937_64 rng(1000 + q);
+    std::uniform_real_distribution<double> u(-1.2, 1.2);
+    const Vec c{u(rng), u(rng), u(rng)}, a{u(rng), u(rng), u(rng)}, n{u(rng), u(rng), u(rng)};
+    const double r2 = std::pow(u(rng) / 2, 2);
+    Answer w;
+    std::vector<VertexId> ids(64);
+    std::vector<double> dist(64);
+    w.nearest.assign(ids.begin(), ids.begin() + index.nearest(c, 64, ids.data(), dist.data()));
+    w.skipped.assign(ids.begin(), ids.begin() + index.nearest(c, 16, ids.data(), dist.data(), &skip));
+    w.accepted.assign(ids.begin(), ids.begin() + index.nearest_accepted(c, r2, 8, ids.data(), dist.data(),
+                                                                        [](VertexId v) { return v % 3 != 0; }, &skip));
+    const Box3 b{{c[0] - 0.2, c[1] - 0.1, c[2] - 0.3}, {c[0] + 0.2, c[1] + 0.1, c[2] + 0.3}};
+    index.for_each_in(b, [&](VertexId v) { w.in_box.push_back(v); });
+    std::sort(w.in_box.begin(), w.in_box.end());
+    double best_value = inf;
+    index.search(
+        [&](const Box3& box) {
+          const double hi = PointIndex::max_plane_value(box, a, n), lo = PointIndex::min_plane_value(box, a, n);
+          if (hi <= 0) return inf;
+          const double numerator = PointIndex::box_distance2(box, c) - r2;
+          if (numerator > 0) return numerator / hi;
+          return lo > 0 ? numerator / lo : -inf;
+        },
+        [&] { return best_value; },
+        [&](VertexId v, const Point3& x) {
+          EXPECT_EQ(x, p[v]);
+          const double h = plane_value(x, a, n);
+          if (h <= 0) return false;
+          const double value = (d2(x, c) - r2) / h;
+          if (value < best_value || (value == best_value && v < w.best)) w.best = v, best_value = value;
+          return false;
+        });
+    return w;
+  };
+  constexpr int kQueries = 300;
+  std::vector<Answer> expected(kQueries);
+  for (int q = 0; q < kQueries; ++q) expected[q] = ask(one, q);
+  for (std::size_t cache : {std::size_t(0), std::size_t(1), std::size_t(200000)}) {
+    const PointIndex forest(p, groups, cache);
+    EXPECT_EQ(forest.box().lo, one.box().lo);
+    EXPECT_EQ(forest.box().hi, one.box().hi);
+    std::vector<Answer> got(kQueries);
+    tbb::task_arena two(2);
+    two.execute([&] { tbb::parallel_for(0, kQueries, [&](int q) { got[q] = ask(forest, q); }); });
+    for (int q = 0; q < kQueries; ++q) EXPECT_TRUE(got[q] == expected[q]) << "cache " << cache << ", query " << q;
+    const PointIndex::CacheStats stats = forest.cache_stats();
+    // 30 000 points in pages of at most 2 048: at least 15 pages; with the one-byte cache each
+    // page is gathered again and again, and at most the pages the two threads are in stay.
+    EXPECT_GE(stats.pages_gathered, 15u);
+    // Held besides the pages: nodes and ids, far less than one tree's 41-46 bytes a point.
+    EXPECT_GT(stats.resident_bytes, 4 * p.size());
+    EXPECT_LT(stats.resident_bytes, 20 * p.size());
+    if (cache == 0) {
+      EXPECT_LE(stats.points_gathered, p.size());
+    } else if (cache == 1) {
+      EXPECT_GT(stats.points_gathered, 10 * p.size());
+    } else {
+      EXPECT_LE(stats.peak_bytes, cache + 2 * 2048 * 32);  // a page more per thread, gathered at once
+      EXPECT_GT(stats.points_gathered, p.size());
+    }
+  }
+  EXPECT_EQ(one.cache_stats().pages_gathered, 0u);
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ TEST(TiledBc0, RegularGridWithCosphericalPointsEqualsOneTile) {
   expect_tiles_exact(canonical(grid), "grid", {1e18, 400, 60});
 }
 
-TEST(TiledBc0, TwoThreadsAndShuffledInputGiveTheSameTriangles) {
+TEST(TiledBc0, TwoThreadsShuffledInputAndAnIndexThatDropsItsPagesGiveTheSameTriangles) {
   std::uint64_t seed = 5;
   std::vector<Point3> raw;
   for (int i = 0; i < 4000; ++i) {
@@ -164,9 +164,19 @@ TEST(TiledBc0, TwoThreadsAndShuffledInputGiveTheSameTriangles) {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
     return tiled_local_bc0(canonical(raw), o);
   }();
+  // The points' index with a one-byte cache: each page it gathers drops the others.
+  o.index_cache_bytes = 1;
+  const TiledBc0 dropping = [&] {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    return tiled_local_bc0(canonical(raw), o);
+  }();
   EXPECT_GT(one.tiles, 8u);
   EXPECT_EQ(one.triangles, two.triangles);
   EXPECT_EQ(one.cells, two.cells);
+  EXPECT_EQ(one.triangles, dropping.triangles);
+  EXPECT_EQ(one.cells, dropping.cells);
+  EXPECT_GT(dropping.index_points_gathered, two.index_points_gathered);
+  EXPECT_LE(two.index_points_gathered, raw.size());  // without drops, each page once at most
   EXPECT_EQ(one.triangles, one_global_run(canonical(raw)).bc0);
 }
 

@@ -20,6 +20,7 @@ struct TileMemoryPlan {
   double global_bytes = 0;          // the whole-input arrays of a tiled run
   std::uint64_t flight_bytes = 0;   // the tiles in flight (flight_budget.h)
   std::uint64_t keep_bytes = 0;     // triangulations kept in memory between phases
+  std::size_t index_cache_bytes = 0;  // the tiles' k-d trees built at once (point_index.h)
   std::size_t max_tile_points = 0;  // owned points of the largest tile, for the tile side
   bool may_exceed = false;          // the whole-input arrays and the tiles in flight pass the limit
 };

@@ -39,11 +39,27 @@ Box3 bounding_box(std::span<const Point3> points);
 class PointIndex {
  public:
   explicit PointIndex(std::span<const Point3> points);
+  // The same queries, with the same answers, over a forest: one such k-d tree per group of
+  // points (a tile's own points, which must stay alive while the index is built), under a tree of
+  // the groups' tight boxes. The trees keep their nodes and ids; their copies of the points are
+  // gathered a page (a subtree of at most 2 048 points) at a time when a query first reaches it,
+  // and the least recently used pages are dropped when those in memory exceed cache_bytes (0:
+  // never). So the index holds about 15 bytes a point and the pages near the tiles in flight,
+  // instead of 41-46 bytes a point (docs/tiles.md, session 21). Each point in at most one group.
+  PointIndex(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups,
+             std::size_t cache_bytes);
   ~PointIndex();
   PointIndex(const PointIndex&) = delete;
   PointIndex& operator=(const PointIndex&) = delete;
 
   const Box3& box() const { return box_; }
+  // A forest's pages: gathered (a page again after a drop counts again), the points in them,
+  // the most bytes of pages in memory at once, and the bytes held besides them (the trees' nodes
+  // and ids); all zero for one tree.
+  struct CacheStats {
+    std::size_t pages_gathered = 0, points_gathered = 0, peak_bytes = 0, resident_bytes = 0;
+  };
+  CacheStats cache_stats() const;
   // The k points nearest to `center`, nearest first (ties by id), into ids and squared
   // distances, leaving out the points inside `skip` (closed) when given; returns how many (fewer
   // than k only when there are fewer such points). A k-d tree whose nodes keep the tight box of
@@ -128,6 +144,8 @@ class PointIndex {
   Box3 box_;
   struct Tree;
   std::unique_ptr<Tree> tree_;
+  struct Forest;
+  std::unique_ptr<Forest> forest_;
 };
 
 // A k-d tree (nanoflann) over some of the points, for nearest-point queries among them alone

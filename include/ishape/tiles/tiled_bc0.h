@@ -45,6 +45,9 @@ struct TilingOptions {
   // halo grows past what is left waits for the others (flight_budget.h). The closure and the
   // classification claim the same for each tile they read back.
   std::uint64_t flight_bytes = 0;
+  // > 0: the pages of the points' index (point_index.h), gathered as the certification's
+  // searches reach them, are dropped least recently used first past this many bytes; 0: kept.
+  std::size_t index_cache_bytes = 0;
 };
 
 // What a tile in flight takes per owned point, estimated from its parts (docs/tiles.md): about
@@ -110,6 +113,9 @@ struct TiledBc0 {
   int tiles_in_flight = 0;                          // the bound flight_bytes gave (0: none)
   std::size_t flight_waits = 0;                     // tiles that waited for the others' memory
   std::uint64_t flight_peak_bytes = 0;              // the most bytes the tiles in flight claimed
+  // The points' index (a k-d tree per tile, point_index.h): pages gathered (again after a drop),
+  // the points in them, the most bytes of pages in memory at once, the bytes of its trees.
+  std::size_t index_pages_gathered = 0, index_points_gathered = 0, index_peak_bytes = 0, index_resident_bytes = 0;
   // With options.classify: what classify_bc0 gives on the global triangulation, computed tile by
   // tile (docs/tiles.md): triangle_deflated in the order of `triangles`, umbrellas and
   // outside_groups per vertex, and every count; `outside` and `edge_deflated` stay empty.
