@@ -315,6 +315,17 @@ TileClosure TileStore::read_closure_or_throw(std::uint32_t tile) const {
   return c;
 }
 
+void TileStore::read_candidates_or_throw(std::uint32_t tile,
+                                         std::span<std::pair<double, std::array<VertexId, 3>>> out) const {
+  const std::string file = closure_path(tile);
+  Payload got = read_file(file, kClosureMagic, tile, run_key_, closure_payload_bytes);
+  if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
+  if (got.status == Status::damaged) throw TileStoreError(got.problem);
+  if (got.counts[0] != out.size()) throw TileStoreError(file + ": holds other candidates");
+  Reader in{got.bytes.data()};
+  for (auto& [len2, g] : out) in.get(&len2, 1), in.get(g.data(), 3);
+}
+
 TileRecord TileStore::read_or_throw(std::uint32_t tile) const {
   ReadResult r = read(tile);
   if (r.status == Status::missing) throw TileStoreError(path(tile) + ": tile file missing (removed during the run?)");

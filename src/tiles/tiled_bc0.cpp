@@ -299,43 +299,40 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
-  // With a store, they are read back from the closure files, a block of tiles at a time.
-  std::vector<std::pair<double, Triple>> all;
-  std::size_t total = 0;
-  for (const Tile& t : tiles) total += t.candidates;
-  all.reserve(total);
-  constexpr std::size_t kReadBlock = 64;
-  std::vector<std::vector<std::pair<double, Triple>>> candidates(kReadBlock);
-  for (std::size_t first = 0; first < tiles.size(); first += kReadBlock) {
-    const std::size_t last = std::min(tiles.size(), first + kReadBlock);
-    arena.execute([&] {
-      tbb::parallel_for(first, last, [&](std::size_t i) {
-        std::vector<std::pair<double, Triple>>& c = candidates[i - first];
-        if (!options.store) {
-          c.swap(tiles[i].closure.candidates);
-          return;
-        }
-        c = options.store->read_closure_or_throw(grid_id[i]).candidates;
-        if (c.size() != tiles[i].candidates)
-          throw TileStoreError(options.store->closure_path(grid_id[i]) + ": holds other candidates");
-      });
+  // With a store, they are read back from the closure files straight into their place in one
+  // array (read into vectors per tile and appended, the closure tables read beside them left
+  // the heap fragmented: at 2·10^7 points the phase peaked 0.5 GB above its arrays).
+  std::vector<std::size_t> offset(tiles.size() + 1, 0);
+  for (std::size_t i = 0; i < tiles.size(); ++i) offset[i + 1] = offset[i] + tiles[i].candidates;
+  std::vector<std::pair<double, Triple>> all(offset.back());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t i) {
+      const std::span<std::pair<double, Triple>> mine(all.data() + offset[i], tiles[i].candidates);
+      if (!options.store) {
+        std::vector<std::pair<double, Triple>>& c = tiles[i].closure.candidates;
+        std::copy(c.begin(), c.end(), mine.begin());
+        std::vector<std::pair<double, Triple>>().swap(c);
+        return;
+      }
+      options.store->read_candidates_or_throw(grid_id[i], mine);
     });
-    for (std::size_t i = first; i < last; ++i) {
-      std::vector<std::pair<double, Triple>>& c = candidates[i - first];
-      all.insert(all.end(), c.begin(), c.end()), std::vector<std::pair<double, Triple>>().swap(c);
-    }
-  }
+  });
   r.candidates = all.size();
   std::sort(all.begin(), all.end());
-  {
+  {  // S, in Kruskal's order, into the front of `all`
     UnionFind uf(points.size());
     for (const auto& [len2, g] : all) {
       const bool joins = uf.find(g[0]) != uf.find(g[1]) || uf.find(g[0]) != uf.find(g[2]);
       if (!joins) continue;
       uf.unite(g[0], g[1]), uf.unite(g[0], g[2]);
-      tiles[tile_of(g[0])].inbox.push_back(g);
-      ++r.spanning;
+      all[r.spanning++].second = g;
     }
+  }
+  {  // to the owners' inboxes, each of its exact size (grown by doubling, they took up to twice)
+    std::vector<std::size_t> count(tiles.size(), 0);
+    for (std::size_t k = 0; k < r.spanning; ++k) ++count[tile_of(all[k].second[0])];
+    for (std::size_t i = 0; i < tiles.size(); ++i) tiles[i].inbox.reserve(count[i]);
+    for (std::size_t k = 0; k < r.spanning; ++k) tiles[tile_of(all[k].second[0])].inbox.push_back(all[k].second);
   }
   std::vector<std::pair<double, Triple>>().swap(all);
 

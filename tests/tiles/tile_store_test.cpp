@@ -115,6 +115,18 @@ TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
   EXPECT_EQ(got.node_edges, c.node_edges);
   EXPECT_EQ(got.picks, c.picks);
   EXPECT_EQ(got.foreign, c.foreign);
+  // The candidates alone, into an array of their number (the global Kruskal's); another number
+  // is an error naming the file.
+  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates(c.candidates.size());
+  store.read_candidates_or_throw(3, candidates);
+  EXPECT_EQ(candidates, c.candidates);
+  candidates.pop_back();
+  try {
+    store.read_candidates_or_throw(3, candidates);
+    ADD_FAILURE() << "a wrong number of candidates was read";
+  } catch (const TileStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(store.closure_path(3) + ": holds other candidates"), std::string::npos);
+  }
   // Its own kind of file: neither kind is read as the other.
   std::filesystem::copy_file(store.closure_path(3), store.path(3));
   EXPECT_NE(store.read(3).problem.find("bad magic"), std::string::npos);
@@ -131,6 +143,8 @@ TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
   bad[bad.size() / 2] = char(bad[bad.size() / 2] ^ 0x21);
   write_all(path, bad);
   EXPECT_NE(problem().find("corrupted"), std::string::npos);
+  candidates.resize(c.candidates.size());
+  EXPECT_THROW(store.read_candidates_or_throw(3, candidates), TileStoreError);  // checked as a whole
   write_all(path, good.substr(0, good.size() - 2));
   EXPECT_NE(problem().find("truncated"), std::string::npos);
   // Intact files whose indices point outside the table.

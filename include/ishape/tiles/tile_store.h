@@ -77,6 +77,9 @@ class TileStore {
   // The closure's part, likewise (a pick out of range is damage too).
   void write(const TileClosure& closure) const;
   TileClosure read_closure_or_throw(std::uint32_t tile) const;
+  // Its candidates alone, into `out`, which must have their number (the global Kruskal reads
+  // every tile's into one array: no tables kept beside them).
+  void read_candidates_or_throw(std::uint32_t tile, std::span<std::pair<double, std::array<VertexId, 3>>> out) const;
 
   // A value per cell of the tile's triangulation (the classification's pieces), likewise; reading
   // checks that there are `count` of them.
