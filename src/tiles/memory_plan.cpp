@@ -19,6 +19,8 @@ TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, 
   p.keep_bytes = std::uint64_t(std::max(0.0, limit - double(p.flight_bytes) - p.global_bytes));
   const double per_tile = double(p.flight_bytes) / (kTileBytesPerOwnedPoint * std::max(threads, 1));
   p.max_tile_points = std::size_t(std::max(per_tile, 16000.0));
+  // The pages of the points' index (point_index.h): a tile's searches gather pages from much of
+  // the model, but a gathering is cheap, so an eighth is plenty (docs/tiles.md, session 21).
   p.index_cache_bytes = std::size_t(memory_limit / 8);
   p.may_exceed = p.global_bytes + double(p.flight_bytes) > limit;
   return p;

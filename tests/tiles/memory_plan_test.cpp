@@ -35,6 +35,7 @@ TEST(TileMemoryPlan, LargeInputsKeepAQuarterForTheTilesAndKeepNoTriangulation) {
   EXPECT_EQ(p.keep_bytes, 0u);
   EXPECT_NEAR(double(p.max_tile_points), double(2 * kGiB / 4) / (2 * 6000.0), 1.0);
   EXPECT_TRUE(p.may_exceed);
+  EXPECT_EQ(p.index_cache_bytes, 2 * kGiB / 8);  // the pages of the points' index
 }
 
 TEST(TileMemoryPlan, TilesNeverOwnFewerThan16000Points) {

@@ -8,9 +8,11 @@ namespace ishape {
 // What a one-tile run takes per point (bench/ishape_bench_tiles: flat Delaunay and BC0).
 inline constexpr double kOneTileBytesPerPoint = 2600;
 // What a tiled bc0 holds for the whole input besides the tiles, at its largest (docs/tiles.md,
-// "Session 12"): during the triangulations the points and their k-d tree with its own copy of
-// them (about 83 bytes a point at 2·10^7 with session 19's plates), after them BC0 (28), the
-// points and the classification's arrays and lists (estimated, about 90 together).
+// "Session 12"): during the triangulations the points and the tiles' k-d trees (about 45 bytes a
+// point with the owned lists since session 21; one tree with its copy of the points made it 83),
+// plus their pages (index_cache_bytes); in the Kruskal the points, the candidates (24 bytes
+// each, about 1.3 a point) and a union-find (8); after them BC0 (28), the points and the
+// classification's arrays and lists (estimated, about 90 together).
 inline constexpr double kGlobalBytesPerPoint = 120;
 
 // How `--memory-limit` is shared by a tiled run (docs/tiles.md, "Tile size and tiles in flight").
@@ -20,7 +22,7 @@ struct TileMemoryPlan {
   double global_bytes = 0;          // the whole-input arrays of a tiled run
   std::uint64_t flight_bytes = 0;   // the tiles in flight (flight_budget.h)
   std::uint64_t keep_bytes = 0;     // triangulations kept in memory between phases
-  std::size_t index_cache_bytes = 0;  // the tiles' k-d trees built at once (point_index.h)
+  std::size_t index_cache_bytes = 0;  // pages of the tiles' k-d trees at once (point_index.h)
   std::size_t max_tile_points = 0;  // owned points of the largest tile, for the tile side
   bool may_exceed = false;          // the whole-input arrays and the tiles in flight pass the limit
 };
