@@ -134,11 +134,23 @@ double plane_value(const Point3& p, const Vec& a, const Vec& n) {
   return n[0] * (p.x - a[0]) + n[1] * (p.y - a[1]) + n[2] * (p.z - a[2]);
 }
 
+// A lower bound over a box of value(q) = (|q − c|² − r²) / height(q) for the points beyond the
+// plane through a with normal n (height > 0): the point a hull facet's global neighbour would
+// be. The least numerator over the largest height when that numerator is positive, over the
+// least height when the box lies beyond the plane, −∞ otherwise; +∞ behind the plane.
+auto beyond_plane_bound(const Vec& a, const Vec& n, const Vec& c, double r2) {
+  return [=](const Box3& box) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double hi = PointIndex::max_plane_value(box, a, n), lo = PointIndex::min_plane_value(box, a, n);
+    if (hi <= 0) return inf;
+    const double numerator = PointIndex::box_distance2(box, c) - r2;
+    if (numerator > 0) return numerator / hi;
+    return lo > 0 ? numerator / lo : -inf;
+  };
+}
+
 TEST(PointIndex, SearchFindsTheLeastValueBeyondAPlane) {
-  // value(q) = (|q − c|² − r²) / height(q) over the points beyond the plane (height > 0): the
-  // point a hull facet's global neighbour would be. Lower bound over a box: the least numerator
-  // over the largest height when that numerator is positive, over the least height when the box
-  // lies beyond the plane, −∞ otherwise; +∞ behind the plane.
+  // The least value(q) of beyond_plane_bound over the points beyond a plane.
   const std::vector<Point3> p = cloud(4000, 13);
   const PointIndex index(p);
   const Box3 skip{{-0.4, -0.4, -0.4}, {0.3, 0.3, 0.3}};
@@ -162,13 +174,7 @@ TEST(PointIndex, SearchFindsTheLeastValueBeyondAPlane) {
       double best_value = inf;
       std::size_t visited = 0;
       index.search(
-          [&](const Box3& box) {
-            const double hi = PointIndex::max_plane_value(box, a, n), lo = PointIndex::min_plane_value(box, a, n);
-            if (hi <= 0) return inf;
-            const double numerator = PointIndex::box_distance2(box, c) - r2;
-            if (numerator > 0) return numerator / hi;
-            return lo > 0 ? numerator / lo : -inf;
-          },
+          beyond_plane_bound(a, n, c, r2),
           [&] { return best_value; },
           [&](VertexId v, const Point3& x) {
             ++visited;
@@ -355,13 +361,7 @@ TEST(PointIndex, AForestOfTilesAnswersAsOneTreeWhateverItsCacheAndThreads) {
     std::sort(w.in_box.begin(), w.in_box.end());
     double best_value = inf;
     index.search(
-        [&](const Box3& box) {
-          const double hi = PointIndex::max_plane_value(box, a, n), lo = PointIndex::min_plane_value(box, a, n);
-          if (hi <= 0) return inf;
-          const double numerator = PointIndex::box_distance2(box, c) - r2;
-          if (numerator > 0) return numerator / hi;
-          return lo > 0 ? numerator / lo : -inf;
-        },
+        beyond_plane_bound(a, n, c, r2),
         [&] { return best_value; },
         [&](VertexId v, const Point3& x) {
           EXPECT_EQ(x, p[v]);
