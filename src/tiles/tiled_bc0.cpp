@@ -300,23 +300,28 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
   // vertex triple).
   // With a store, they are read back from the closure files straight into their place in one
-  // array (read into vectors per tile and appended, the closure tables read beside them left
-  // the heap fragmented: at 2·10^7 points the phase peaked 0.5 GB above its arrays).
+  // array, a block of tiles at a time. The reading threads keep the freed file buffers in their
+  // heaps (on e2m 196 MB for 48 MB of candidates, all of it free), so the heap goes back to the
+  // system after each block: at 2·10^7 points the phase peaked 0.65 GB above its arrays.
   std::vector<std::size_t> offset(tiles.size() + 1, 0);
   for (std::size_t i = 0; i < tiles.size(); ++i) offset[i + 1] = offset[i] + tiles[i].candidates;
   std::vector<std::pair<double, Triple>> all(offset.back());
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t i) {
-      const std::span<std::pair<double, Triple>> mine(all.data() + offset[i], tiles[i].candidates);
-      if (!options.store) {
-        std::vector<std::pair<double, Triple>>& c = tiles[i].closure.candidates;
-        std::copy(c.begin(), c.end(), mine.begin());
-        std::vector<std::pair<double, Triple>>().swap(c);
-        return;
-      }
-      options.store->read_candidates_or_throw(grid_id[i], mine);
+  constexpr std::size_t kReadBlock = 16;
+  for (std::size_t first = 0; first < tiles.size(); first += kReadBlock) {
+    arena.execute([&] {
+      tbb::parallel_for(first, std::min(tiles.size(), first + kReadBlock), [&](std::size_t i) {
+        const std::span<std::pair<double, Triple>> mine(all.data() + offset[i], tiles[i].candidates);
+        if (!options.store) {
+          std::vector<std::pair<double, Triple>>& c = tiles[i].closure.candidates;
+          std::copy(c.begin(), c.end(), mine.begin());
+          std::vector<std::pair<double, Triple>>().swap(c);
+          return;
+        }
+        options.store->read_candidates_or_throw(grid_id[i], mine);
+      });
     });
-  });
+    return_free_heap();
+  }
   r.candidates = all.size();
   std::sort(all.begin(), all.end());
   {  // S, in Kruskal's order, into the front of `all`
