@@ -345,7 +345,7 @@ struct PointIndex::Tree {
 // in preorder like the trees' nodes. A query walks the groups' tree as it walks a k-d tree's
 // upper nodes and, in a group, that group's tree, with the same bounds and the same k best, so it
 // answers as one tree over all points would (a search may visit points in another order). The
-// trees keep their nodes and ids (about 15 bytes a point); the copies of the points, 32 bytes a
+// trees keep their nodes and ids (about 16 bytes a point); the copies of the points, 32 bytes a
 // point, are gathered a page at a time (a subtree of at most 2 048 points) when a query first
 // reaches one of its leaves, and dropped least recently used first past the cache's bytes.
 struct PointIndex::Forest {

@@ -182,7 +182,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // The points' index serves the triangulations only: a k-d tree per tile over its owned points,
   // whose copies of the points are gathered page by page as the searches reach them and dropped
   // past options.index_cache_bytes (one tree over all points held 41-46 bytes a point for the
-  // whole phase, this about 15 and the pages). A resumed run builds it only when a tile has to be
+  // whole phase, this about 16 and the pages). A resumed run builds it only when a tile has to be
   // triangulated.
   std::vector<std::span<const VertexId>> groups;
   for (const Tile& t : tiles) groups.push_back(t.owned);

@@ -44,7 +44,7 @@ class PointIndex {
   // the groups' tight boxes. The trees keep their nodes and ids; their copies of the points are
   // gathered a page (a subtree of at most 2 048 points) at a time when a query first reaches it,
   // and the least recently used pages are dropped when those in memory exceed cache_bytes (0:
-  // never). So the index holds about 15 bytes a point and the pages near the tiles in flight,
+  // never). So the index holds about 16 bytes a point and the pages near the tiles in flight,
   // instead of 41-46 bytes a point (docs/tiles.md, session 21). Each point in at most one group.
   PointIndex(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups,
              std::size_t cache_bytes);
