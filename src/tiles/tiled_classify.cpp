@@ -168,6 +168,9 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     std::size_t done = 0;
     for_each_tile(arena, nt, [&](std::size_t i) {
       body(i);
+      // The tile's rebuilt triangulation and lists were freed: back to the system, or the
+      // threads' heaps keep them (on e2m about 250 MB at the end of each pass, all free).
+      return_free_heap();
       if (!options.step_progress) return;
       const std::lock_guard<std::mutex> lock(progress_mutex);
       options.step_progress(step, ++done, nt);
