@@ -358,8 +358,6 @@ struct PointIndex::Forest {
     std::atomic<std::shared_ptr<const std::vector<Tree::Entry>>> entries;
     std::atomic<std::uint64_t> last_use = 0;
     std::mutex gathering;
-    const Tree* tree = nullptr;
-    std::uint32_t page = 0;  // in its tree
   };
   std::span<const Point3> points;
   std::vector<std::unique_ptr<Tree>> trees;  // per group
@@ -380,8 +378,6 @@ struct PointIndex::Forest {
     });
     for (const auto& t : trees) t->first_page = std::uint32_t(pages), pages += t->page_begin.size();
     slots.reset(new Slot[pages]);
-    for (const auto& t : trees)
-      for (std::uint32_t k = 0; k < t->page_begin.size(); ++k) slots[t->first_page + k].tree = t.get(), slots[t->first_page + k].page = k;
     for (const auto& t : trees) resident += t->bytes();
     resident += pages * sizeof(Slot);
     std::vector<std::uint32_t> order;
