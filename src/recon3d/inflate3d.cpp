@@ -35,19 +35,28 @@ Inflation3d inflate_3d(LabelState3d& s, const std::vector<VertexId>* candidates)
     return a.first != b.first ? a.first < b.first : a.second > b.second;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
+  // The priority of each cell's newest entry in the heap (-1: none), so that a cell is pushed
+  // only when its priority changed: every move re-evaluates about a hundred cells around its
+  // four vertices, and pushing them all let the heap grow to 1.4·10^8 entries on a dense sample.
+  std::vector<double> queued(dt.num_cells(), -1);
+  auto push = [&](double p, CellId q) {
+    if (p < 0 || p == queued[q]) return;
+    heap.push({p, q});
+    queued[q] = p;
+  };
   auto push_around = [&](VertexId v) {
-    for (CellId q : dt.cells_around(v))
-      if (const double p = priority(q); p >= 0) heap.push({p, q});
+    for (CellId q : dt.cells_around(v)) push(priority(q), q);
   };
   for (VertexId v = 0; v < n; ++v)
     if (bad[v]) push_around(v);
   while (!heap.empty()) {
     const auto [p, q] = heap.top();
     heap.pop();
+    if (p == queued[q]) queued[q] = -1;
     const double now = priority(q);
     if (now < 0) continue;
     if (now != p) {
-      heap.push({now, q});
+      push(now, q);
       continue;
     }
     s.outside[q] = 0;

@@ -116,6 +116,48 @@ TEST(Recon3dStages, InflatingRemovesNonManifoldVertices) {
   EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
 }
 
+// Inflating by its definition, step by step: of the outside finite cells with a non-manifold
+// vertex (recomputed from scratch) and a facet on the surface, the one with the largest Σλ over
+// those facets moves inside, ties to the smallest id; until there is none.
+void inflate_by_scanning(LabelState3d& s) {
+  const FlatDt3& dt = *s.dt;
+  std::vector<std::array<VertexId, 2>> scratch;
+  for (;;) {
+    std::vector<std::uint8_t> bad(dt.num_vertices(), 0);
+    for (VertexId v = 0; v < dt.num_vertices(); ++v)
+      bad[v] = surface_fan_status(s, v, scratch) == FanStatus::non_manifold;
+    double best = -1;
+    CellId pick = kNone;
+    for (CellId q = 0; q < dt.num_cells(); ++q) {
+      if (!s.outside[q] || dt.is_infinite(q)) continue;
+      if (!bad[dt.cell_v[q][0]] && !bad[dt.cell_v[q][1]] && !bad[dt.cell_v[q][2]] && !bad[dt.cell_v[q][3]])
+        continue;
+      double sum = 0;
+      bool any = false;
+      for (int i = 0; i < 4; ++i)
+        if (!s.outside[dt.cell_n[q][i]]) sum += std::sqrt(dt.tri_len2[dt.cell_t[q][i]]), any = true;
+      if (any && sum > best) best = sum, pick = q;  // ascending ids: the first of equals stays
+    }
+    if (pick == kNone) return;
+    s.outside[pick] = 0;
+  }
+}
+
+TEST(Recon3dStages, InflatingMovesTheCellsItsDefinitionPicksInThatOrder) {
+  for (std::uint64_t seed : {5u, 9u, 23u}) {
+    const FlatDt3 dt = triangulate(sphere(150, true, seed));
+    LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+    std::uint64_t pick = seed;
+    for (CellId c = 0; c < dt.num_cells(); ++c)
+      if (!dt.is_infinite(c) && synth::uniform01(pick) < 0.35) s.outside[c] = 0;
+    LabelState3d reference = s;
+    const Inflation3d r = inflate_3d(s);
+    inflate_by_scanning(reference);
+    EXPECT_GT(r.moves, 10u) << "seed " << seed;
+    EXPECT_EQ(s.outside, reference.outside) << "seed " << seed;
+  }
+}
+
 TEST(Recon3dStages, FloodStopsAtWallsAndMinCutClosesOneHullHole) {
   const FlatDt3 dt = triangulate(sphere(50, true, 11));
   // Walls: the hull triangles; everything finite is inside.
