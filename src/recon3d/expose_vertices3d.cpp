@@ -135,12 +135,37 @@ CellId tent_cell(const LabelState3d& s, VertexId v) {
 
 std::size_t expose_buried_vertices(LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
+  const VertexId inf = dt.infinite_vertex();
   std::vector<std::array<VertexId, 2>> scratch;
   std::size_t moved = 0;
   std::vector<VertexId> off = vertices_off_surface(s);  // only these can change here
+  // A vertex's attempt reads only the labels of cells at the vertices of its star's cells and of
+  // their neighbours. So an attempt that failed fails again until a cell at such a vertex changes
+  // label; `stale` marks the vertices a change may affect, and a later pass skips the others
+  // (the same result as trying them all again: a failed attempt changes nothing). Dense samples
+  // left with many buried points by inflating first need dozens of passes.
+  std::vector<std::uint8_t> stale(dt.num_vertices(), 1);
+  auto mark = [&](VertexId v) {
+    if (v != inf) stale[v] = 1;
+  };
+  auto changed = [&](const std::vector<CellId>& cells) {
+    for (CellId c : cells)
+      for (VertexId w : dt.cell_v[c]) {
+        if (w == inf) continue;
+        for (CellId d : dt.cells_around(w)) {
+          for (VertexId u : dt.cell_v[d]) mark(u);
+          for (int i = 0; i < 4; ++i) {  // the vertex of each neighbour across from d
+            const CellId e = dt.cell_n[d][i];
+            for (VertexId u : dt.cell_v[e]) mark(u);
+          }
+        }
+      }
+  };
   for (bool again = true; again;) {
     again = false;
     for (VertexId v : off) {
+      if (!stale[v]) continue;
+      stale[v] = 0;
       if (surface_fan_status(s, v, scratch) != FanStatus::none) continue;
       // All cells around v have one label: buried (inside) or floating (outside). The cells to
       // move take the other label.
@@ -148,6 +173,7 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
       const bool done = for_each_exposing_move(s, v, here, kNone, [&](const std::vector<CellId>& cells) {
         if (!try_expose(s, v, cells, !here, scratch)) return false;
         moved += cells.size();
+        changed(cells);
         return true;
       });
       again = again || done;

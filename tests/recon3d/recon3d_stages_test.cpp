@@ -213,6 +213,25 @@ TEST(Recon3dStages, BuriedPointUnderOneCellIsExposed) {
   EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
 }
 
+// Shells of points inside a sphere, all cells inside: the outer shell's points come up first, the
+// deeper ones only through what those moves opened. The passes skip points whose surroundings did
+// not change since they last failed; a second call, which tries every point again, must find
+// nothing left to do, or a skipped point could have come up.
+TEST(Recon3dStages, ExposingBuriedShellsLeavesNothingForAnotherFullPass) {
+  std::vector<Point3> p = sphere(120, false, 31);
+  for (const auto& [count, radius, seed] : {std::tuple{40, 0.75, 32}, {20, 0.5, 33}, {8, 0.25, 34}})
+    for (const Point3& q : sphere(count, false, seed)) p.push_back({q.x * radius, q.y * radius, q.z * radius});
+  const FlatDt3 dt = triangulate(p);
+  LabelState3d s = all_finite_inside(dt);
+  const std::size_t buried = count_status(s, FanStatus::none);
+  ASSERT_EQ(buried, 68u);
+  const std::size_t moved = expose_buried_vertices(s);
+  EXPECT_GT(moved, 40u);
+  EXPECT_LT(count_status(s, FanStatus::none), buried - 40);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+  EXPECT_EQ(expose_buried_vertices(s), 0u);
+}
+
 TEST(Recon3dStages, EvenlySpacedPointsOnASphereGiveTheirHull) {
   std::vector<Point3> p;  // a Fibonacci lattice: even spacing, all points in convex position
   const int n = 300;
