@@ -6,7 +6,26 @@ namespace ishape {
 
 FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
                              std::vector<std::array<VertexId, 2>>& scratch) {
-  return fan_status(*s.dt, v, [&](TriangleId t) { return s.on_surface(t); }, scratch);
+  // fan_status with the surface as the set, read from the cells alone: each surface triangle at
+  // v is the facet of its one outside cell towards a cell that is not, so no triangle's arrays
+  // are touched (the stages call this millions of times, and those reads missed the cache).
+  const FlatDt3& dt = *s.dt;
+  const VertexId inf = dt.infinite_vertex();
+  scratch.clear();
+  for (CellId c : dt.cells_around(v)) {
+    if (!s.outside[c]) continue;
+    const auto& cv = dt.cell_v[c];
+    for (int i = 0; i < 4; ++i) {
+      if (cv[i] == v || s.outside[dt.cell_n[c][i]]) continue;
+      VertexId x = kNone, y = kNone;
+      for (int k = 0; k < 4; ++k)
+        if (k != i && cv[k] != v) (x == kNone ? x : y) = cv[k];
+      if (x == inf || y == inf) continue;  // not a triangle: the facet has the infinite vertex
+      scratch.push_back({x, y});
+      scratch.push_back({y, x});
+    }
+  }
+  return link_fan_status(scratch);
 }
 
 std::vector<FanStatus> fan_statuses(const FlatDt3& dt, std::span<const TriangleId> triangles) {

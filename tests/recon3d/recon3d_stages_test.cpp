@@ -76,6 +76,26 @@ TEST(Recon3dStages, ConvexHullIsOneFanAtEveryVertexAndFacesPointOutward) {
   }
 }
 
+// surface_fan_status reads the cells alone; fan_status over the triangles on the surface is its
+// definition.
+TEST(Recon3dStages, SurfaceFanStatusAgreesWithTheFanOfTheSurfaceTriangles) {
+  const FlatDt3 dt = triangulate(sphere(100, true, 13));
+  std::vector<std::array<VertexId, 2>> scratch, links;
+  std::array<std::size_t, 3> seen{};
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    LabelState3d s = all_finite_inside(dt);
+    std::uint64_t pick = seed;
+    for (CellId c = 0; c < dt.num_cells(); ++c)
+      if (!dt.is_infinite(c) && synth::uniform01(pick) < 0.2 * double(seed)) s.outside[c] = 1;
+    for (VertexId v = 0; v < dt.num_vertices(); ++v) {
+      const FanStatus want = fan_status(dt, v, [&](TriangleId t) { return s.on_surface(t); }, links);
+      EXPECT_EQ(surface_fan_status(s, v, scratch), want) << "vertex " << v << ", seed " << seed;
+      ++seen[int(want)];
+    }
+  }
+  for (std::size_t k : seen) EXPECT_GT(k, 10u);  // every status occurs
+}
+
 TEST(Recon3dStages, PinchedVertexIsNotOneFan) {
   // Two inside cells meeting only at one vertex.
   const FlatDt3 dt = triangulate(sphere(80, true, 3));
