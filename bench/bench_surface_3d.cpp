@@ -125,6 +125,7 @@ int speed(std::size_t n, int repeat) {
     }));
     ours.push_back(bench::in_child([&] {
       tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+      keep_freed_memory();  // as the tool's one-tile runs do
       StageTimer timer;
       const auto t = Clock::now();
       timer.start("canonical");

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 
+#include "ishape/core/huge_pages.h"
 #include "ishape/tiles/memory_plan.h"
 #include "ishape/tiles/tiled_bc0.h"
 
@@ -70,6 +71,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                    double(common.memory_limit) / 1048576.0, tile_size);
   }
   if (tile_size <= 0) {
+    keep_freed_memory();  // the one-tile stages reuse their freed arrays (core/huge_pages.h)
     timer.start("delaunay");
     run.dt = with_file(input, [&] { return delaunay_3d(points.points, worker_threads(common)); });
     return run;

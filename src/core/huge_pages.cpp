@@ -1,7 +1,9 @@
 #include "ishape/core/huge_pages.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -18,6 +20,11 @@ void restart_with_huge_pages(char** argv) {
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES");  // exec failed: carry on with the old setting
   if (tunables) setenv("GLIBC_TUNABLES", tunables, 1);
+}
+
+void keep_freed_memory() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
 }
 
 }  // namespace ishape
