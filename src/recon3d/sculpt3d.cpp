@@ -74,9 +74,16 @@ std::optional<double> surface_edge_curvature(const LabelState3d& s, EdgeId e) {
 
 double surface_mean_curvature(const LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
-  std::vector<double> h(dt.num_edges(), 0);  // per edge, then summed in edge order
-  parallel_for_range(dt.num_edges(),
-                     [&](std::size_t e) { h[e] = surface_edge_curvature(s, EdgeId(e)).value_or(0); });
+  // Only the edges of surface triangles have a curvature (a few in ten of all edges); summed in
+  // edge order, as over every edge, since the others add exactly 0.
+  std::vector<std::uint8_t> on(dt.num_edges(), 0);
+  for (TriangleId t : surface_triangles(s))
+    for (EdgeId e : dt.tri_e[t]) on[e] = 1;
+  std::vector<EdgeId> edges;
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    if (on[e]) edges.push_back(e);
+  std::vector<double> h(edges.size(), 0);
+  parallel_for_range(edges.size(), [&](std::size_t k) { h[k] = surface_edge_curvature(s, edges[k]).value_or(0); });
   double sum = 0;
   for (double x : h) sum += x;
   return sum;
