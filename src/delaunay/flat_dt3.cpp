@@ -39,17 +39,7 @@ void copy_cells(Dt& dt, std::span<const Point3> points, FlatDt3& out) {
                      (dt.dimension() == 2 ? "coplanar" : "collinear"));
   if (dt.number_of_vertices() != n)
     throw std::logic_error("delaunay_3d: triangulation and point set differ");
-  // Vertex ids by binary search: the canonical points are sorted (x, y, z).
-  std::vector<typename Dt::Vertex_handle> vertices;
-  vertices.reserve(n);
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) vertices.push_back(v);
-  parallel_for_range(n, [&](std::size_t i) {
-    const auto& p = vertices[i]->point();
-    const Point3 q{p.x(), p.y(), p.z()};
-    const auto it = std::lower_bound(points.begin(), points.end(), q,
-                                     [](const Point3& a, const Point3& b) { return lex_less(a, b); });
-    vertices[i]->info() = VertexId(it - points.begin());
-  });
+  // The finite vertices carry their ids from the insertion (indexed_points).
   dt.infinite_vertex()->info() = n;
   CellId next = 0;
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = next++;
@@ -245,10 +235,12 @@ void build_incidences(FlatDt3& out) {
       if (v != inf) out.vertex_cells[fill[v]++] = c;
 }
 
-std::vector<Kernel::Point_3> cgal_points(std::span<const Point3> points) {
-  std::vector<Kernel::Point_3> p;
+// The points with their ids, which CGAL's range insertion stores in the vertices (it sorts them
+// spatially first, as it does plain points): no search for each vertex's id afterwards.
+std::vector<std::pair<Kernel::Point_3, VertexId>> indexed_points(std::span<const Point3> points) {
+  std::vector<std::pair<Kernel::Point_3, VertexId>> p;
   p.reserve(points.size());
-  for (const Point3& q : points) p.emplace_back(q.x, q.y, q.z);
+  for (std::size_t i = 0; i < points.size(); ++i) p.emplace_back(Kernel::Point_3(points[i].x, points[i].y, points[i].z), VertexId(i));
   return p;
 }
 
@@ -341,16 +333,17 @@ FlatDt3 delaunay_3d(std::span<const Point3> points, int threads) {
     throw InputError("only " + std::to_string(points.size()) + " point(s); at least 4 are needed in 3D");
   FlatDt3 out;
   out.points.assign(points.begin(), points.end());
-  std::vector<Kernel::Point_3> input = cgal_points(points);
+  std::vector<std::pair<Kernel::Point_3, VertexId>> input = indexed_points(points);
   if (threads > 1) {
-    CGAL::Bbox_3 box = CGAL::bbox_3(input.begin(), input.end());
+    CGAL::Bbox_3 box;
+    for (const auto& p : input) box += p.first.bbox();
     ParallelDt::Lock_data_structure locks(box, 50);
     ParallelDt dt(input.begin(), input.end(), &locks);
-    std::vector<Kernel::Point_3>().swap(input);
+    std::vector<std::pair<Kernel::Point_3, VertexId>>().swap(input);
     copy_cells(dt, points, out);
   } else {
     SequentialDt dt(input.begin(), input.end());
-    std::vector<Kernel::Point_3>().swap(input);
+    std::vector<std::pair<Kernel::Point_3, VertexId>>().swap(input);
     copy_cells(dt, points, out);
   }
   sort_cells_canonically(out);
