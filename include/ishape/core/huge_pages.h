@@ -15,9 +15,10 @@ void restart_with_huge_pages(char** argv);
 // Keeps freed memory in the process for reuse instead of returning it to the system (glibc's
 // M_MMAP_MAX 0, M_TRIM_THRESHOLD at its largest). The in-memory 3D stages allocate and free
 // per-cell and per-triangle arrays many times; each large block came fresh from the system and
-// its huge pages were zeroed by the kernel again: on 10^6 points 22 000 faults, 44 GB zeroed,
-// a sixth of the CPU time. Costs about 4% more peak memory there (docs/performance-3d.md). For
-// one-tile runs; the tiled pipeline returns its heap on purpose (tiles/tiled_bc0.cpp).
+// its huge pages were zeroed by the kernel again: on 10^6 points 26 800 page faults, 15% of the
+// samples in the kernel's page zeroing (now 3 400). Costs about 5% more peak memory there
+// (docs/performance-3d.md). For one-tile runs; the tiled pipeline returns its heap on purpose
+// (tiles/tiled_bc0.cpp).
 void keep_freed_memory();
 
 }  // namespace ishape
