@@ -45,6 +45,8 @@ enum class FanStatus : std::uint8_t { none, one_fan, non_manifold };
 template <class InSet>
 FanStatus fan_status(const FlatDt3& dt, VertexId v, InSet&& in_set,
                      std::vector<std::array<VertexId, 2>>& scratch);
+// fan_status with the surface triangles as the set, read from the cells around v alone (the
+// stages' hot path; tests compare it with fan_status).
 FanStatus surface_fan_status(const LabelState3d& s, VertexId v,
                              std::vector<std::array<VertexId, 2>>& scratch);
 
