@@ -248,9 +248,8 @@ std::vector<std::pair<Kernel::Point_3, VertexId>> indexed_points(std::span<const
 // smallest vertex, each bucket sorted; equal facets pair up, and each must appear exactly twice.
 // A facet is its two larger vertices packed in one integer (the bucket gives the smallest), so
 // the buckets sort as integer pairs (the tiles' read-backs spend a third of their time here).
-void find_neighbours(FlatDt3& out) {
-  const VertexId n = out.num_vertices();
-  const CellId nc = out.num_cells();
+std::vector<std::array<CellId, 4>> neighbours_of(std::span<const std::array<VertexId, 4>> cells, VertexId n) {
+  const CellId nc = CellId(cells.size());
   struct Facet {
     std::uint64_t key;   // second << 32 | third vertex
     std::uint64_t slot;  // c * 4 + i
@@ -260,7 +259,7 @@ void find_neighbours(FlatDt3& out) {
   // other three in order, in the bucket of the smallest (the second smallest when j = 0).
   auto sorted_cell = [&](CellId c) {
     std::array<std::pair<VertexId, int>, 4> v;
-    for (int k = 0; k < 4; ++k) v[k] = {out.cell_v[c][k], k};
+    for (int k = 0; k < 4; ++k) v[k] = {cells[c][k], k};
     std::sort(v.begin(), v.end());
     return v;
   };
@@ -284,7 +283,7 @@ void find_neighbours(FlatDt3& out) {
       }
     }
   }
-  out.cell_n.assign(nc, {kNone, kNone, kNone, kNone});
+  std::vector<std::array<CellId, 4>> cell_n(nc, {kNone, kNone, kNone, kNone});
   std::vector<std::uint8_t> bad(std::size_t(n) + 1, 0);
   parallel_for_range(std::size_t(n) + 1, [&](std::size_t v) {
     const auto first = facets.begin() + start[v], last = facets.begin() + start[v + 1];
@@ -295,16 +294,24 @@ void find_neighbours(FlatDt3& out) {
         return;
       }
       const std::uint64_t a = it[0].slot, b = it[1].slot;
-      out.cell_n[a / 4][a % 4] = CellId(b / 4);
-      out.cell_n[b / 4][b % 4] = CellId(a / 4);
+      cell_n[a / 4][a % 4] = CellId(b / 4);
+      cell_n[b / 4][b % 4] = CellId(a / 4);
     }
   });
   for (VertexId v = 0; v <= n; ++v)
     if (bad[v])
       throw std::logic_error("flat_dt3_from_cells: a facet at vertex " + std::to_string(v) +
                              " is not shared by exactly two cells");
+  return cell_n;
 }
+
+void find_neighbours(FlatDt3& out) { out.cell_n = neighbours_of(out.cell_v, out.num_vertices()); }
 }  // namespace
+
+std::vector<std::array<CellId, 4>> cell_neighbours(std::span<const std::array<VertexId, 4>> cells,
+                                                   VertexId num_vertices) {
+  return neighbours_of(cells, num_vertices);
+}
 
 FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells) {
   FlatDt3 out;

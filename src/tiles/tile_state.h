@@ -90,6 +90,9 @@ inline std::uint64_t held_bytes(std::size_t held) { return std::uint64_t(kTileBy
 
 FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
                 std::vector<std::array<VertexId, 4>> cells);
+// The tile's record from the store, checked to hold its owned points (TileStoreError if not).
+TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
+                       const TilingOptions& options);
 // Makes td present, reading it back from the store when it was dropped.
 void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
           const TilingOptions& options, std::atomic<std::size_t>& reloads);

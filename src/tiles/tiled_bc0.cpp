@@ -102,9 +102,8 @@ bool holds_owned(const TileRecord& r, const std::vector<VertexId>& owned) {
   return k == owned.size();
 }
 
-void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
-          const TilingOptions& options, std::atomic<std::size_t>& reloads) {
-  if (t.kept || t.td.dt.num_cells() > 0) return;
+TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
+                       const TilingOptions& options) {
   TileRecord r = options.store->read_or_throw(grid_tile);
   // As many owned points as the tile has, each of them in the tile: its owned points.
   std::size_t owned = 0;
@@ -113,6 +112,13 @@ void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<cons
     if (r.owned[q]) ++owned, ours = r.global[q] < points.size() && grid.tile_of(points[r.global[q]]) == grid_tile;
   if (!ours || owned != t.owned_count)
     throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
+  return r;
+}
+
+void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
+          const TilingOptions& options, std::atomic<std::size_t>& reloads) {
+  if (t.kept || t.td.dt.num_cells() > 0) return;
+  TileRecord r = read_record(t, grid_tile, grid, points, options);
   t.td.global = std::move(r.global);
   t.td.owned = std::move(r.owned);
   t.td.dt = rebuild(points, t.td.global, std::move(r.cells));

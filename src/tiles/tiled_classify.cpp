@@ -43,71 +43,101 @@ struct Request {  // is this cell outside? (asked of its owner)
 // the regions without one are asked of their owners, one question each (asked per cell, the
 // questions were about 2.4 per point at 5·10^5 points, 24 bytes each, and grow as tiles shrink).
 struct TileView {
-  std::vector<std::uint8_t> bc;        // per local triangle; exact on the facets of needed cells
+  std::vector<std::uint8_t> bc_facets;  // per local cell: bit i when its facet i is in BC0 (exact on needed cells)
   std::vector<std::uint32_t> piece;    // per local cell: its piece if owned, else kNone
   std::uint32_t pieces = 0;
   std::vector<std::uint32_t> region;   // per needed cell: its region's smallest cell; else kNone
   std::vector<std::uint32_t> region_piece;  // per region (at its smallest cell): a piece in it, or kNone
 };
 
-bool owned_cell(const Tile& t, CellId c) {
-  const auto& v = t.td.dt.cell_v[c];
-  return t.td.owned[std::min({v[0], v[1], v[2], v[3]})];
-}
-bool needed_cell(const Tile& t, CellId c) {
-  const auto& v = t.td.dt.cell_v[c];
-  const VertexId inf = t.td.dt.infinite_vertex();
+// A tile's cells with their neighbours: all that the first pass reads of its triangulation. A
+// tile that is not kept is read back without its triangles, edges and stars (building those was
+// two thirds of a read-back's time).
+struct TileCells {
+  const std::vector<Quad>* cell_v = nullptr;
+  const std::vector<std::array<CellId, 4>>* cell_n = nullptr;
+  VertexId infinite = 0;  // the local infinite vertex
+  CellId size() const { return CellId(cell_v->size()); }
+  bool is_infinite(CellId c) const {
+    const Quad& v = (*cell_v)[c];
+    return v[0] == infinite || v[1] == infinite || v[2] == infinite || v[3] == infinite;
+  }
+  std::vector<Quad> read_v;  // a read-back's arrays
+  std::vector<std::array<CellId, 4>> read_n;
+};
+TileCells cells_of(const FlatDt3& dt) { return {&dt.cell_v, &dt.cell_n, dt.infinite_vertex(), {}, {}}; }
+
+bool owned_cell(const Tile& t, const Quad& v) { return t.td.owned[std::min({v[0], v[1], v[2], v[3]})]; }
+bool needed_cell(const Tile& t, const Quad& v, VertexId inf) {
   for (VertexId x : v)
     if (x != inf && t.td.owned[x]) return true;
   return false;
 }
 
-Quad global_quad(const Tile& t, CellId c, VertexId global_inf) {
-  const FlatDt3& dt = t.td.dt;
+Quad global_quad(const Tile& t, const Quad& v, VertexId inf, VertexId global_inf) {
   Quad g;
-  for (int k = 0; k < 4; ++k) g[k] = dt.cell_v[c][k] == dt.infinite_vertex() ? global_inf : t.td.global[dt.cell_v[c][k]];
+  for (int k = 0; k < 4; ++k) g[k] = v[k] == inf ? global_inf : t.td.global[v[k]];
   std::sort(g.begin(), g.end());
   return g;
 }
 
 // Recomputed in each pass that needs it (three linear passes over the tile) rather than kept
 // between them: kept, it would be 5 bytes per local cell of every tile for the whole step.
-TileView view_of(const Tile& t, const PackedTriangles& bc0) {
-  const FlatDt3& dt = t.td.dt;
+TileView view_of(const Tile& t, const TileCells& cells, const PackedTriangles& bc0) {
+  const std::vector<Quad>& cell_v = *cells.cell_v;
+  const std::vector<std::array<CellId, 4>>& cell_n = *cells.cell_n;
+  const CellId nc = cells.size();
+  const VertexId inf = cells.infinite;
   TileView w;
-  std::vector<std::uint8_t> needed(dt.num_cells());
-  for (CellId c = 0; c < dt.num_cells(); ++c) needed[c] = needed_cell(t, c);
-  w.bc.assign(dt.num_triangles(), 0);
-  for (CellId c = 0; c < dt.num_cells(); ++c) {
-    if (!needed[c]) continue;
-    for (TriangleId u : dt.cell_t[c])
-      if (u != kNone && !w.bc[u]) w.bc[u] = bc0.find(global_triple(t, u)) != kNone ? 1 : 2;
-  }
-  for (auto& b : w.bc) b = b == 1;
-  CompactSets sets(dt.num_cells());
-  for (CellId c = 0; c < dt.num_cells(); ++c) {
-    if (!owned_cell(t, c)) continue;
-    for (int i = 0; i < 4; ++i) {
-      const CellId d = dt.cell_n[c][i];
-      const TriangleId u = dt.cell_t[c][i];
-      if (d > c && owned_cell(t, d) && !(u != kNone && w.bc[u])) sets.unite(c, d);
-    }
-  }
-  w.piece.assign(dt.num_cells(), kNone);
-  for (CellId c = 0; c < dt.num_cells(); ++c)  // the smallest member is the root: met first
-    if (owned_cell(t, c)) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
-  sets.reset(dt.num_cells());
-  for (CellId c = 0; c < dt.num_cells(); ++c) {
+  std::vector<std::uint8_t> needed(nc);
+  for (CellId c = 0; c < nc; ++c) needed[c] = needed_cell(t, cell_v[c], inf);
+  // Each facet of a needed cell looked up once: a needed neighbour of smaller id has its bit.
+  w.bc_facets.assign(nc, 0);
+  for (CellId c = 0; c < nc; ++c) {
     if (!needed[c]) continue;
     for (int i = 0; i < 4; ++i) {
-      const CellId d = dt.cell_n[c][i];
-      const TriangleId u = dt.cell_t[c][i];
-      if (d > c && needed[d] && !(u != kNone && w.bc[u])) sets.unite(c, d);
+      const CellId d = cell_n[c][i];
+      bool in_bc0;
+      if (d < c && needed[d]) {
+        int j = 0;
+        while (cell_n[d][j] != c) ++j;
+        in_bc0 = w.bc_facets[d] >> j & 1;
+      } else {
+        Triple g;
+        int m = 0;
+        for (int k = 0; k < 4; ++k)
+          if (k != i) g[m++] = cell_v[c][k];
+        if (g[0] == inf || g[1] == inf || g[2] == inf) continue;  // BC0 has finite triangles only
+        for (VertexId& x : g) x = t.td.global[x];
+        std::sort(g.begin(), g.end());
+        in_bc0 = bc0.find(g) != kNone;
+      }
+      if (in_bc0) w.bc_facets[c] |= std::uint8_t(1u << i);
     }
   }
-  w.region.assign(dt.num_cells(), kNone);
-  w.region_piece.assign(dt.num_cells(), kNone);
-  for (CellId c = 0; c < dt.num_cells(); ++c) {
+  auto bc_facet = [&](CellId c, int i) { return bool(w.bc_facets[c] >> i & 1); };
+  CompactSets sets(nc);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!owned_cell(t, cell_v[c])) continue;
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = cell_n[c][i];
+      if (d > c && owned_cell(t, cell_v[d]) && !bc_facet(c, i)) sets.unite(c, d);
+    }
+  }
+  w.piece.assign(nc, kNone);
+  for (CellId c = 0; c < nc; ++c)  // the smallest member is the root: met first
+    if (owned_cell(t, cell_v[c])) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
+  sets.reset(nc);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!needed[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = cell_n[c][i];
+      if (d > c && needed[d] && !bc_facet(c, i)) sets.unite(c, d);
+    }
+  }
+  w.region.assign(nc, kNone);
+  w.region_piece.assign(nc, kNone);
+  for (CellId c = 0; c < nc; ++c) {
     if (!needed[c]) continue;
     const CellId r = w.region[c] = sets.find(c);
     if (w.piece[c] != kNone && w.region_piece[r] == kNone) w.region_piece[r] = w.piece[c];
@@ -188,25 +218,35 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], tile_of.grid, points, options, reloads);
-    const FlatDt3& dt = t.td.dt;
-    TileView w = view_of(t, bc0);
+    TileCells cells = cells_of(t.td.dt);
+    if (t.td.dt.num_cells() == 0) {  // its cells and ids from the store, the neighbours from the cells
+      TileRecord rec = read_record(t, grid_id[i], tile_of.grid, points, options);
+      t.td.global = std::move(rec.global);
+      t.td.owned = std::move(rec.owned);
+      cells.read_v = std::move(rec.cells);
+      cells.read_n = cell_neighbours(cells.read_v, VertexId(t.td.global.size()));
+      cells.cell_v = &cells.read_v, cells.cell_n = &cells.read_n;
+      cells.infinite = VertexId(t.td.global.size());
+      ++reloads;
+    }
+    const VertexId inf = cells.infinite;
+    TileView w = view_of(t, cells, bc0);
     pieces[i] = w.pieces;
-    for (CellId c = 0; c < dt.num_cells(); ++c) {
+    for (CellId c = 0; c < cells.size(); ++c) {
+      const Quad& v = (*cells.cell_v)[c];
       if (w.piece[c] == kNone) {
         if (w.region[c] == c && w.region_piece[c] == kNone)
-          asked[i].push_back({global_quad(t, c, global_inf), std::uint32_t(i), c});
+          asked[i].push_back({global_quad(t, v, inf, global_inf), std::uint32_t(i), c});
         continue;
       }
-      if (dt.is_infinite(c)) infinite[i].push_back(w.piece[c]);
+      if (cells.is_infinite(c)) infinite[i].push_back(w.piece[c]);
       for (int k = 0; k < 4; ++k) {
         // A BC facet joins nothing, and both tiles see it as one (it is a facet of a cell each owns).
-        const TriangleId u = dt.cell_t[c][k];
-        if (w.piece[dt.cell_n[c][k]] != kNone || (u != kNone && w.bc[u])) continue;
+        if (w.piece[(*cells.cell_n)[c][k]] != kNone || (w.bc_facets[c] >> k & 1)) continue;
         Triple f;
         int m = 0;
         for (int q = 0; q < 4; ++q)
-          if (q != k) f[m++] = dt.cell_v[c][q] == dt.infinite_vertex() ? global_inf : t.td.global[dt.cell_v[c][q]];
+          if (q != k) f[m++] = v[q] == inf ? global_inf : t.td.global[v[q]];
         std::sort(f.begin(), f.end());
         shared[i].push_back({f, w.piece[c]});
       }
@@ -299,7 +339,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], tile_of.grid, points, options, reloads);
     const FlatDt3& dt = t.td.dt;
-    const TileView w = view_of(t, bc0);
+    const TileView w = view_of(t, cells_of(dt), bc0);
     std::vector<std::uint8_t> outside(dt.num_cells(), 0);
     for (CellId c = 0; c < dt.num_cells(); ++c)
       if (w.piece[c] != kNone) outside[c] = piece_outside(i, w.piece[c]);
@@ -309,9 +349,13 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       const CellId r = w.region[c];
       outside[c] = w.region_piece[r] != kNone ? piece_outside(i, w.region_piece[r]) : outside[r];
     }
+    std::vector<std::uint8_t> in_bc(dt.num_triangles(), 0);
+    for (CellId c = 0; c < dt.num_cells(); ++c)
+      for (int k = 0; k < 4; ++k)
+        if (w.bc_facets[c] >> k & 1) in_bc[dt.cell_t[c][k]] = 1;
     std::vector<TriangleId> bc;
     for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-      if (w.bc[u]) bc.push_back(u);
+      if (in_bc[u]) bc.push_back(u);
     const Bc0Classification local = classify_bc0(dt, bc, outside);
     Owned& o = owned[i];
     auto owned_triangle = [&](std::size_t k) { return bool(t.td.owned[dt.tri_v[bc[k]][0]]); };

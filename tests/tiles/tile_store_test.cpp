@@ -11,6 +11,7 @@
 #include "ishape/core/canonical_points.h"
 #include "ishape/synth/curves2d.h"
 #include "ishape/tiles/tiled_bc0.h"
+#include "expect_same_classes.h"
 #include "test_paths.h"
 
 namespace ishape {
@@ -182,6 +183,38 @@ TEST(TileStore, CannotCreateTheWorkDirectory) {
   const std::string file = test::temp_dir("store_blocked") + "/plain_file";
   write_all(file, "x");
   EXPECT_THROW(TileStore(file + "/sub", 1), OutputError);
+}
+
+// The classification's first and third passes read every tile back when none is kept (the first
+// its cells alone, with their neighbours found again): the classes are those of the run that
+// keeps every tile in memory.
+TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
+  std::vector<Point3> raw;
+  std::uint64_t seed = 9;
+  for (int i = 0; i < 3000; ++i)
+    raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  const std::vector<Point3> points = canonicalize(std::move(raw), 3).points;
+  TilingOptions memory;
+  memory.tile_size = 0.34;  // 27 tiles
+  memory.classify = true;
+  memory.keep_cells = false;
+  const TiledBc0 ref = tiled_local_bc0(points, memory);
+  ASSERT_GT(ref.tiles, 20u);
+  EXPECT_EQ(ref.reloads, 0u);
+
+  const std::string dir = test::temp_dir("store_classified");
+  const TileStore store(dir, tiling_run_key(points, memory));
+  TilingOptions o = memory;
+  o.store = &store;
+  o.keep_bytes = 0;
+  const TiledBc0 stored = tiled_local_bc0(points, o);
+  EXPECT_EQ(stored.triangles, ref.triangles);
+  EXPECT_EQ(stored.reloads, 2 * ref.tiles);  // passes 1 and 3
+  test::expect_same_classes(stored.classes, ref.classes, "classified from the store");
+  EXPECT_EQ(stored.delaunay_cells, ref.delaunay_cells);
+  EXPECT_EQ(stored.delaunay_triangles, ref.delaunay_triangles);
+  EXPECT_EQ(stored.delaunay_edges, ref.delaunay_edges);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {

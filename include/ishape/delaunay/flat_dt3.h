@@ -87,6 +87,10 @@ FlatDt3 delaunay_3d(std::span<const Point3> points, int threads = 1);
 // found by matching facets. Throws std::logic_error when a facet is not shared by exactly two
 // cells (the cells are not one triangulation).
 FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells);
+// The neighbours alone (cell_n as in FlatDt3) of such cells over vertices 0..num_vertices - 1
+// (num_vertices: the infinite one), for a pass that needs no triangles or edges; the same errors.
+std::vector<std::array<CellId, 4>> cell_neighbours(std::span<const std::array<VertexId, 4>> cells,
+                                                   VertexId num_vertices);
 // The same with the neighbours known (cell_n as in FlatDt3, indices into `cells`).
 FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells,
                             std::vector<std::array<CellId, 4>> neighbours);
