@@ -185,15 +185,19 @@ TEST(TileStore, CannotCreateTheWorkDirectory) {
   EXPECT_THROW(TileStore(file + "/sub", 1), OutputError);
 }
 
+// 3 000 uniform points in the unit cube, canonical.
+std::vector<Point3> random_cube(std::uint64_t seed) {
+  std::vector<Point3> raw;
+  for (int i = 0; i < 3000; ++i)
+    raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  return canonicalize(std::move(raw), 3).points;
+}
+
 // The classification's first and third passes read every tile back when none is kept (the first
 // its cells alone, with their neighbours found again): the classes are those of the run that
 // keeps every tile in memory.
 TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
-  std::vector<Point3> raw;
-  std::uint64_t seed = 9;
-  for (int i = 0; i < 3000; ++i)
-    raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
-  const std::vector<Point3> points = canonicalize(std::move(raw), 3).points;
+  const std::vector<Point3> points = random_cube(9);
   TilingOptions memory;
   memory.tile_size = 0.34;  // 27 tiles
   memory.classify = true;
@@ -218,11 +222,7 @@ TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
 }
 
 TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
-  std::vector<Point3> raw;
-  std::uint64_t seed = 5;
-  for (int i = 0; i < 3000; ++i)
-    raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
-  const std::vector<Point3> points = canonicalize(std::move(raw), 3).points;
+  const std::vector<Point3> points = random_cube(5);
   TilingOptions memory;
   memory.tile_size = 0.34;  // 27 tiles
   const TiledBc0 ref = tiled_local_bc0(points, memory);
