@@ -175,8 +175,12 @@ void build_incidences(FlatDt3& out) {
   // Edges and the triangles around them from the (a, b, triangle) incidences, bucketed by a
   // (counting sort), each small bucket ordered by (b, triangle): runs of equal pairs are the
   // edges, in (a, b) order, with their triangles.
-  // An incidence packed as b << 32 | t, so buckets sort as plain integers; which edge of t it is
-  // follows from t's vertices.
+  // An incidence packed as (b - a) << 34 | t << 2 | slot, the slot saying which edge of t it is
+  // (0 = v0v1, 1 = v0v2, 2 = v1v2): buckets sort as plain integers in (b, t) order, and the edge
+  // pass never reads t's vertices again (a random access per incidence: 1.13 -> 0.80 s of the
+  // 2.9-3.4 s this function takes on 10^6 points).
+  if (n >= (VertexId(1) << 30))
+    throw std::length_error("build_incidences: " + std::to_string(n) + " vertices; at most 2^30 are supported");
   std::vector<std::uint32_t> bucket(std::size_t(n) + 1, 0);
   for (const auto& v : out.tri_v) bucket[v[0] + 1] += 2, bucket[v[1] + 1] += 1;
   for (VertexId v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
@@ -185,13 +189,13 @@ void build_incidences(FlatDt3& out) {
     std::vector<std::uint32_t> fill(bucket.begin(), bucket.end() - 1);
     for (TriangleId t = 0; t < nt; ++t) {
       const auto& v = out.tri_v[t];
-      inc[fill[v[0]]++] = std::uint64_t(v[1]) << 32 | t;
-      inc[fill[v[0]]++] = std::uint64_t(v[2]) << 32 | t;
-      inc[fill[v[1]]++] = std::uint64_t(v[2]) << 32 | t;
+      inc[fill[v[0]]++] = std::uint64_t(v[1] - v[0]) << 34 | std::uint64_t(t) << 2 | 0;
+      inc[fill[v[0]]++] = std::uint64_t(v[2] - v[0]) << 34 | std::uint64_t(t) << 2 | 1;
+      inc[fill[v[1]]++] = std::uint64_t(v[2] - v[1]) << 34 | std::uint64_t(t) << 2 | 2;
     }
   }
-  auto b_of = [](std::uint64_t x) { return VertexId(x >> 32); };
-  auto t_of = [](std::uint64_t x) { return TriangleId(x & 0xffffffffu); };
+  auto b_of = [](std::uint64_t x) { return VertexId(x >> 34); };  // b - a
+  auto t_of = [](std::uint64_t x) { return TriangleId(x >> 2 & 0xffffffffu); };
   std::vector<EdgeId> edges_in(std::size_t(n) + 1, 0);  // distinct b per bucket
   parallel_for_range(n, [&](std::size_t a) {
     const auto first = inc.begin() + bucket[a], last = inc.begin() + bucket[a + 1];
@@ -213,10 +217,8 @@ void build_incidences(FlatDt3& out) {
       const TriangleId t = t_of(inc[i]);
       const bool fresh = i == bucket[a] || b != b_of(inc[i - 1]);
       if (fresh && i > bucket[a]) ++e;
-      if (fresh) out.edge_v[e] = {VertexId(a), b}, out.edge_tri_begin[e] = i;
-      const auto& v = out.tri_v[t];
-      const int slot = v[0] == a ? (v[1] == b ? 0 : 1) : 2;  // 0 = v0v1, 1 = v0v2, 2 = v1v2
-      out.tri_e[t][slot] = e;
+      if (fresh) out.edge_v[e] = {VertexId(a), VertexId(a) + b}, out.edge_tri_begin[e] = i;
+      out.tri_e[t][inc[i] & 3] = e;
       out.edge_tris[i] = t;
     }
   });
