@@ -19,6 +19,9 @@ struct VertexInfo {
   VertexId id = kNone;
   bool needed = false;
   bool fresh = false;  // inserted since the last open_cells()
+  // Joined by an edge to a needed vertex (once true, may stay true after the edge is gone): only
+  // an edge between two such vertices can have a needed apex (since_last).
+  bool near_needed = false;
 };
 struct CellInfo {
   std::uint32_t stamp = 0;      // the last open_cells() pass that listed the cell (or looked at it)
@@ -43,6 +46,7 @@ struct GrowingDt3::Impl {
   VertexId least_needed = kNone;  // the smallest id of a needed vertex
   std::uint32_t pass = 0;
   bool walked = false;                   // open_cells() has walked every needed star once
+  bool near_marked = false;              // the vertices near a needed one are marked
   std::vector<Dt::Vertex_handle> fresh;  // inserted since
   std::vector<Dt::Cell_handle> open;     // what the last open_cells() listed
   void list(Dt::Cell_handle c, std::vector<OpenCell>& open);
@@ -199,6 +203,24 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
     return false;
   };
   static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  // New edges join an inserted vertex to its link, and inserted vertices are never needed, so
+  // an old vertex becomes near a needed one only if it was already: mark the needed vertices'
+  // neighbours once, and each inserted vertex from its own neighbours.
+  std::vector<Dt::Vertex_handle> adjacent;
+  if (!near_marked) {
+    for (auto& [a, settled] : needed) {
+      adjacent.clear();
+      dt.finite_adjacent_vertices(a, std::back_inserter(adjacent));
+      for (Dt::Vertex_handle w : adjacent) w->info().near_needed = true;
+    }
+    near_marked = true;
+  }
+  for (Dt::Vertex_handle v : fresh) {
+    adjacent.clear();
+    dt.finite_adjacent_vertices(v, std::back_inserter(adjacent));
+    for (Dt::Vertex_handle w : adjacent) v->info().near_needed = v->info().near_needed || w->info().needed;
+  }
+  auto near = [&](Dt::Vertex_handle v) { return finite(v) && v->info().near_needed; };
   std::vector<Dt::Cell_handle> star;
   auto examine_cell = [&](Dt::Cell_handle c) {
     if (c->info().examined == examine) return;
@@ -208,7 +230,7 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
     // The edges, the one that made the cell needed last time first (most often it still does).
     for (int r = 0; r < 6 && !needed; ++r) {
       const int e = (c->info().need_edge + r) % 6, j = kEdge[e][0], k = kEdge[e][1];
-      if (finite(c->vertex(j)) && finite(c->vertex(k)) && apex_needed(c, j, k)) needed = true, c->info().need_edge = std::uint8_t(e);
+      if (near(c->vertex(j)) && near(c->vertex(k)) && apex_needed(c, j, k)) needed = true, c->info().need_edge = std::uint8_t(e);
     }
     if (needed) list(c, listed);
   };
