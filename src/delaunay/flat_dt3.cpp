@@ -155,6 +155,17 @@ void build_incidences(FlatDt3& out) {
   out.tri_len2.resize(nt);
   parallel_for_range(nc, [&](std::size_t ci) {
     const CellId c = CellId(ci);
+    // A cell writes its facets' ids into its later neighbours and reads its points, a cache miss
+    // each: fetching those of the cell 16 ahead took this function from 2.8-3.4 to 2.6-2.7 s on
+    // 10^6 points (one thread, three interleaved pairs).
+    if (ci + 16 < nc) {
+      const CellId ahead = CellId(ci + 16);
+      for (int i = 0; i < 4; ++i) {
+        const CellId d = out.cell_n[ahead][i];
+        if (d > ahead) __builtin_prefetch(&out.cell_t[d], 1), __builtin_prefetch(&out.cell_n[d]);
+        if (out.cell_v[ahead][i] != inf) __builtin_prefetch(&P[out.cell_v[ahead][i]]);
+      }
+    }
     TriangleId t = first[c];
     std::array<int, 4> facets{0, 1, 2, 3};
     std::sort(facets.begin(), facets.end(),
