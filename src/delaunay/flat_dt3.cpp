@@ -211,14 +211,14 @@ void build_incidences(FlatDt3& out) {
       inc[fill[v[1]]++] = std::uint64_t(v[2] - v[1]) << 34 | std::uint64_t(t) << 2 | 2;
     }
   }
-  auto b_of = [](std::uint64_t x) { return VertexId(x >> 34); };  // b - a
+  auto offset_of = [](std::uint64_t x) { return VertexId(x >> 34); };  // b - a
   auto t_of = [](std::uint64_t x) { return TriangleId(x >> 2 & 0xffffffffu); };
   std::vector<EdgeId> edges_in(std::size_t(n) + 1, 0);  // distinct b per bucket
   parallel_for_range(n, [&](std::size_t a) {
     const auto first = inc.begin() + bucket[a], last = inc.begin() + bucket[a + 1];
     std::sort(first, last);
     EdgeId count = 0;
-    for (auto it = first; it != last; ++it) count += it == first || b_of(*it) != b_of(*(it - 1));
+    for (auto it = first; it != last; ++it) count += it == first || offset_of(*it) != offset_of(*(it - 1));
     edges_in[a + 1] = count;
   });
   for (VertexId v = 0; v < n; ++v) edges_in[v + 1] += edges_in[v];
@@ -230,11 +230,11 @@ void build_incidences(FlatDt3& out) {
   parallel_for_range(n, [&](std::size_t a) {
     EdgeId e = edges_in[a];
     for (std::uint32_t i = bucket[a]; i < bucket[a + 1]; ++i) {
-      const VertexId b = b_of(inc[i]);
+      const VertexId offset = offset_of(inc[i]);
       const TriangleId t = t_of(inc[i]);
-      const bool fresh = i == bucket[a] || b != b_of(inc[i - 1]);
+      const bool fresh = i == bucket[a] || offset != offset_of(inc[i - 1]);
       if (fresh && i > bucket[a]) ++e;
-      if (fresh) out.edge_v[e] = {VertexId(a), VertexId(a) + b}, out.edge_tri_begin[e] = i;
+      if (fresh) out.edge_v[e] = {VertexId(a), VertexId(a) + offset}, out.edge_tri_begin[e] = i;
       out.tri_e[t][inc[i] & 3] = e;
       out.edge_tris[i] = t;
     }
