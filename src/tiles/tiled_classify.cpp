@@ -62,10 +62,14 @@ struct TileCells {
     const Quad& v = (*cell_v)[c];
     return v[0] == infinite || v[1] == infinite || v[2] == infinite || v[3] == infinite;
   }
-  std::vector<Quad> read_v;  // a read-back's arrays
+  std::vector<Quad> read_v;  // a read-back's arrays (the pointers may point here: no copies)
   std::vector<std::array<CellId, 4>> read_n;
+  TileCells(const std::vector<Quad>* v, const std::vector<std::array<CellId, 4>>* n, VertexId inf)
+      : cell_v(v), cell_n(n), infinite(inf) {}
+  TileCells(const TileCells&) = delete;
+  TileCells& operator=(const TileCells&) = delete;
 };
-TileCells cells_of(const FlatDt3& dt) { return {&dt.cell_v, &dt.cell_n, dt.infinite_vertex(), {}, {}}; }
+TileCells cells_of(const FlatDt3& dt) { return TileCells(&dt.cell_v, &dt.cell_n, dt.infinite_vertex()); }
 
 bool owned_cell(const Tile& t, const Quad& v) { return t.td.owned[std::min({v[0], v[1], v[2], v[3]})]; }
 bool needed_cell(const Tile& t, const Quad& v, VertexId inf) {
