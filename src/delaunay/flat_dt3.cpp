@@ -263,11 +263,14 @@ std::vector<std::pair<Kernel::Point_3, VertexId>> indexed_points(std::span<const
   return p;
 }
 
+}  // namespace
+
 // Neighbours from the cells' vertices alone: the four facets of every cell, bucketed by their
 // smallest vertex, each bucket sorted; equal facets pair up, and each must appear exactly twice.
 // A facet is its two larger vertices packed in one integer (the bucket gives the smallest), so
-// the buckets sort as integer pairs (the tiles' read-backs spend a third of their time here).
-std::vector<std::array<CellId, 4>> neighbours_of(std::span<const std::array<VertexId, 4>> cells, VertexId n) {
+// the buckets sort as integer pairs (a quarter of a tile's read-back, session 23).
+
+std::vector<std::array<CellId, 4>> cell_neighbours(std::span<const std::array<VertexId, 4>> cells, VertexId n) {
   const CellId nc = CellId(cells.size());
   struct Facet {
     std::uint64_t key;   // second << 32 | third vertex
@@ -324,13 +327,9 @@ std::vector<std::array<CellId, 4>> neighbours_of(std::span<const std::array<Vert
   return cell_n;
 }
 
-void find_neighbours(FlatDt3& out) { out.cell_n = neighbours_of(out.cell_v, out.num_vertices()); }
+namespace {
+void find_neighbours(FlatDt3& out) { out.cell_n = cell_neighbours(out.cell_v, out.num_vertices()); }
 }  // namespace
-
-std::vector<std::array<CellId, 4>> cell_neighbours(std::span<const std::array<VertexId, 4>> cells,
-                                                   VertexId num_vertices) {
-  return neighbours_of(cells, num_vertices);
-}
 
 FlatDt3 flat_dt3_from_cells(std::vector<Point3> points, std::vector<std::array<VertexId, 4>> cells) {
   FlatDt3 out;
