@@ -79,10 +79,11 @@ GrowingDt3::GrowingDt3() : impl_(std::make_unique<Impl>()) {}
 GrowingDt3::~GrowingDt3() = default;
 
 void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed) {
+  if (points.size() != ids.size()) throw std::logic_error("GrowingDt3::insert: as many points as ids are needed");
   std::vector<std::pair<Kernel::Point_3, VertexInfo>> batch;
   batch.reserve(ids.size());
-  for (VertexId v : ids)
-    batch.emplace_back(Kernel::Point_3(points[v].x, points[v].y, points[v].z), VertexInfo{v, needed, impl_->walked});
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    batch.emplace_back(Kernel::Point_3(points[i].x, points[i].y, points[i].z), VertexInfo{ids[i], needed, impl_->walked});
   impl_->dt.insert(batch.begin(), batch.end());  // spatially sorted by CGAL
   if (impl_->walked)
     for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)

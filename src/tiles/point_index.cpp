@@ -279,19 +279,24 @@ struct PointIndex::Tree {
     std::size_t k, size = 0;
     VertexId* ids;
     double* d2;
+    Point3* points;  // or none
     double worst() const { return size < k ? std::numeric_limits<double>::infinity() : d2[size - 1]; }
-    void offer(double d, VertexId id) {
+    void offer(double d, VertexId id, const Point3& p) {
       if (size == k && (d > d2[size - 1] || (d == d2[size - 1] && id > ids[size - 1]))) return;
       std::size_t i = size < k ? size++ : size - 1;
-      for (; i > 0 && (d2[i - 1] > d || (d2[i - 1] == d && ids[i - 1] > id)); --i) d2[i] = d2[i - 1], ids[i] = ids[i - 1];
+      for (; i > 0 && (d2[i - 1] > d || (d2[i - 1] == d && ids[i - 1] > id)); --i) {
+        d2[i] = d2[i - 1], ids[i] = ids[i - 1];
+        if (points) points[i] = points[i - 1];
+      }
       d2[i] = d, ids[i] = id;
+      if (points) points[i] = p;
     }
   };
 
   // The k nearest among the points within r2 that accept takes (asked only of points that could
   // still enter the k best).
   void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Best& best,
-                        bool (*accept)(void*, VertexId), void* f, const Box3* skip, Page page) const {
+                        bool (*accept)(void*, VertexId, const Point3&), void* f, const Box3* skip, Page page) const {
     const Node& node = nodes[at];
     if (skip && skip->contains(node.box)) return;
     std::shared_ptr<const std::vector<Entry>> entered;  // the page, while the query is in it
@@ -300,7 +305,7 @@ struct PointIndex::Tree {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
         const Entry& x = page.data[i - page.begin];
         const double d = distance2(x.p, c);
-        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(x.p)) && accept(f, x.id)) best.offer(d, x.id);
+        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(x.p)) && accept(f, x.id, x.p)) best.offer(d, x.id, x.p);
       }
       return;
     }
@@ -467,7 +472,7 @@ struct PointIndex::Forest {
   }
 
   void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Tree::Best& best,
-                        bool (*accept)(void*, VertexId), void* f, const Box3* skip) {
+                        bool (*accept)(void*, VertexId, const Point3&), void* f, const Box3* skip) {
     const Group& node = nodes[at];
     if (skip && skip->contains(node.box)) return;
     if (node.right == 0) {
@@ -530,9 +535,10 @@ std::size_t PointSubsetTree::nearest(const std::array<double, 3>& c, std::size_t
 }
 
 std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, double r2, std::size_t k, VertexId* ids,
-                                                double* d2, bool (*accept)(void*, VertexId), void* f,
+                                                double* d2, Point3* points,
+                                                bool (*accept)(void*, VertexId, const Point3&), void* f,
                                                 const Box3* skip) const {
-  Tree::Best best{k, 0, ids, d2};
+  Tree::Best best{k, 0, ids, d2, points};
   const double c_max = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])});
   if (forest_) {
     if (k > 0 && !forest_->nodes.empty() && box_distance2(forest_->nodes[0].box, c) <= r2)

@@ -93,23 +93,25 @@ thread_local std::vector<std::uint8_t> PointMarks::shared_;
 thread_local bool PointMarks::busy_ = false;
 }  // namespace
 
-double estimate_halo(std::span<const Point3> points, const PointIndex& index, std::span<const VertexId> owned) {
+double estimate_halo(const PointIndex& index, std::span<const Point3> owned) {
   constexpr std::size_t k = 9;  // the point itself and 8 neighbours
   if (owned.size() < k) {
     double widest = 0;
-    for (VertexId v : owned) {
+    for (const Point3& p : owned) {
       VertexId idx[k];
       double d2[k];
-      const std::size_t found = index.nearest({points[v].x, points[v].y, points[v].z}, k, idx, d2);
+      const std::size_t found = index.nearest({p.x, p.y, p.z}, k, idx, d2);
       widest = std::max(widest, std::sqrt(d2[found - 1]));
     }
     return 2 * widest;
   }
-  const PointSubsetTree tree(points, std::vector<VertexId>(owned.begin(), owned.end()));
+  std::vector<VertexId> ids(owned.size());
+  for (VertexId i = 0; i < ids.size(); ++i) ids[i] = i;
+  const PointSubsetTree tree(owned, std::move(ids));
   const std::size_t samples = std::min<std::size_t>(256, owned.size());
   std::vector<double> spacing;
   for (std::size_t s = 0; s < samples; ++s) {
-    const Point3& p = points[owned[s * owned.size() / samples]];
+    const Point3& p = owned[s * owned.size() / samples];
     VertexId idx[k];
     double d2[k];
     const std::size_t found = tree.nearest({p.x, p.y, p.z}, k, idx, d2);
@@ -123,10 +125,21 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                                      std::span<const VertexId> owned, double initial_halo,
                                      const HaloRounds& fallback,
                                      const std::function<void(std::size_t held)>& before_round) {
+  std::vector<Point3> owned_points(owned.size());
+  for (std::size_t i = 0; i < owned.size(); ++i) owned_points[i] = points[owned[i]];
+  return certified_tile_delaunay(points.size(), buckets, tile, owned, owned_points, initial_halo, fallback, before_round);
+}
+
+TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& buckets, const Box3& tile,
+                                     std::span<const VertexId> owned, std::span<const Point3> owned_points,
+                                     double initial_halo, const HaloRounds& fallback,
+                                     const std::function<void(std::size_t held)>& before_round) {
+  if (owned_points.size() != owned.size())
+    throw std::logic_error("certified_tile_delaunay: as many owned points as owned ids are needed");
   TileDelaunay out;
   const Box3& global = buckets.box();
   const double scale = global.diagonal();
-  double h = initial_halo >= 0 ? initial_halo : estimate_halo(points, buckets, owned);
+  double h = initial_halo >= 0 ? initial_halo : estimate_halo(buckets, owned_points);
   out.initial_halo = h;
   // Degenerate parts (many cospherical or coplanar points, as on a CAD model's faces) may give
   // up a point at a time, hence the fallbacks of HaloRounds. The halo box doubles last, because
@@ -140,30 +153,38 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
   // whose sphere holds one is not final, but needs no other point, since that insertion
   // destroys it (or, for a point on the sphere, it is tested again).
   enum : std::uint8_t { kNotHeld, kHalo, kOwned, kPending };
-  PointMarks marks(points.size());
+  PointMarks marks(point_count);
   std::vector<std::uint8_t>& mark = marks.get();
-  std::vector<VertexId> missing;
-  std::vector<VertexId> local(owned.begin(), owned.end());  // every point held; the tail from `inserted` on is not in dt yet
+  // The tile holds the coordinates of what it holds, from the index's answers, not the whole
+  // input: every point held, with its point; the tail from `inserted` on is not in dt yet.
+  std::vector<VertexId> missing, local(owned.begin(), owned.end());
+  std::vector<Point3> missing_points, local_points(owned_points.begin(), owned_points.end());
   auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
   for (VertexId v : owned) mark[v] = kOwned;
   Box3 halo;
   auto widen_halo = [&](double width) {  // every point in the halo box is held
     h = width;
     halo = tile.grown(h);
-    buckets.for_each_in(halo, [&](VertexId v) {
-      if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v);
+    buckets.for_each_in(halo, [&](VertexId v, const Point3& x) {
+      if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v), local_points.push_back(x);
     });
   };
   widen_halo(h);
   GrowingDt3 dt;
-  dt.insert(points, owned, /*needed=*/true);
+  dt.insert(owned_points, owned, /*needed=*/true);
   std::size_t inserted = owned.size();
 
   std::vector<VertexId> near_ids;
   std::vector<double> near_d2;
-  std::vector<std::pair<double, VertexId>> on_plane;  // a hull facet's candidates on its plane
-  auto note_missing = [&](VertexId v) {
-    if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v);
+  std::vector<Point3> near_points;
+  struct OnPlane {  // a hull facet's candidate on its plane
+    double d2;
+    VertexId id;
+    Point3 p;
+  };
+  std::vector<OnPlane> on_plane;
+  auto note_missing = [&](VertexId v, const Point3& x) {
+    if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v), missing_points.push_back(x);
   };
   // Whether a needed cell is final: no point not held may lie in or on its sphere (finite) or
   // beyond its plane (a hull facet). If one may, fetches such points (none when a pending one
@@ -181,28 +202,28 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         center_error = sure.center_error;
         if (inside_halo(b, global, halo)) return true;
       }
-      auto violates = [&](VertexId q) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], points[q]); };
+      auto violates = [&](const Point3& x) { return detail::in_or_on_sphere(p[0], p[1], p[2], p[3], x); };
       // A point fetched this round in or on the sphere: its insertion destroys the cell (or tests
       // it again), so no search is needed. Only the latest kPendingTested are tried: the cells
       // before this one in the round are mostly its neighbours, which share its violators.
       // (Session 14: on a tile of a 2·10^7-point sample whose nearly flat cells all had
       // violators, 22.9 s → 7.3 s.)
       for (std::size_t i = missing.size() > kPendingTested ? missing.size() - kPendingTested : 0; i < missing.size(); ++i) {
-        const Point3& x = points[missing[i]];
+        const Point3& x = missing_points[i];
         if (b.radius <= scale) {  // the exact test only for points that may be inside
           const double dx = x.x - b.center[0], dy = x.y - b.center[1], dz = x.z - b.center[2];
           if (dx * dx + dy * dy + dz * dz > b.radius * b.radius * (1 + 1e-9)) continue;
         }
-        if (violates(missing[i])) return false;
+        if (violates(x)) return false;
       }
       // Violators nearest first: one is fetched (per_cell after the patient rounds), none when
       // a pending one comes first.
       bool violated = false;
       std::size_t fetched = 0;
-      auto take = [&](VertexId q) {  // q is not held and violates; true: enough
+      auto take = [&](VertexId q, const Point3& x) {  // q is not held and violates; true: enough
         violated = true;
         if (mark[q] == kPending) return true;
-        note_missing(q);
+        note_missing(q, x);
         return ++fetched >= per_cell;
       };
       if (b.radius <= scale) {
@@ -210,11 +231,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
         // centre: the deepest violators, the likeliest global neighbours. Most of these balls
         // hold none, and proving that visits only the part of the k-d tree the ball meets
         // outside the halo box.
-        near_ids.resize(per_cell), near_d2.resize(per_cell);
+        near_ids.resize(per_cell), near_d2.resize(per_cell), near_points.resize(per_cell);
         const std::size_t found = buckets.nearest_accepted(
             b.center, b.radius * b.radius, per_cell, near_ids.data(), near_d2.data(),
-            [&](VertexId q) { return !held(q) && violates(q); }, &halo);
-        for (std::size_t i = 0; i < found && !take(near_ids[i]); ++i) {
+            [&](VertexId q, const Point3& x) { return !held(q) && violates(x); }, &halo, near_points.data());
+        for (std::size_t i = 0; i < found && !take(near_ids[i], near_points[i]); ++i) {
         }
         return !violated;
       }
@@ -278,10 +299,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
               const double f = d2 - 2 * (d[0] * w[0] + d[1] * w[1] + d[2] * w[2]);
               const double e = tolerance(std::fabs(d[0]) * aw[0] + std::fabs(d[1]) * aw[1] + std::fabs(d[2]) * aw[2],
                                          std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]), d2);
-              if (f > e) return false;      // outside
-              if (f < -e) return take(q);   // inside
+              if (f > e) return false;         // outside
+              if (f < -e) return take(q, x);   // inside
             }
-            return violates(q) && take(q);
+            return violates(x) && take(q, x);
           },
           &halo);
       return !violated;
@@ -302,6 +323,7 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
                 (ac2 * nxab[2] + ab2 * acxn[2]) / (2 * n2)};  // circumcentre of the facet, from a
     const double r2 = o[0] * o[0] + o[1] * o[1] + o[2] * o[2];
     VertexId best = kNone;
+    Point3 best_point{};
     double best_value = inf;
     on_plane.clear();
     // The best of all points not held, by branch and bound over the k-d tree outside the halo
@@ -337,9 +359,10 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
           if (height <= margin) {
             const int side = detail::hull_facet_side(p[0], p[1], p[2], x);
             if (side < 0) return false;
-            if (side == 0) value = -inf, on_plane.push_back({d2, q});
+            if (side == 0) value = -inf, on_plane.push_back({d2, q, x});
           }
-          if (best == kNone || value < best_value || (value == best_value && q < best)) best = q, best_value = value;
+          if (best == kNone || value < best_value || (value == best_value && q < best))
+            best = q, best_point = x, best_value = value;
           return false;
         },
         &halo);
@@ -348,11 +371,14 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       // Points on the plane (a planar face of the hull, like the soles of a scanned statue's
       // feet): the 16 nearest the centre at once, or the face is walked a point per round. (A
       // value that overflowed to −∞ off the plane is fetched below: a violator is never dropped.)
-      std::sort(on_plane.begin(), on_plane.end());  // by distance, then id
-      for (std::size_t i = 0; i < std::min<std::size_t>(on_plane.size(), 16); ++i) note_missing(on_plane[i].second);
+      std::sort(on_plane.begin(), on_plane.end(), [](const OnPlane& a, const OnPlane& b) {
+        return a.d2 < b.d2 || (a.d2 == b.d2 && a.id < b.id);  // by distance, then id
+      });
+      for (std::size_t i = 0; i < std::min<std::size_t>(on_plane.size(), 16); ++i)
+        note_missing(on_plane[i].id, on_plane[i].p);
       return false;
     }
-    note_missing(best);  // unless it is pending already
+    note_missing(best, best_point);  // unless it is pending already
     return false;
   };
 
@@ -360,11 +386,11 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
     ++out.rounds;
     if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
     if (before_round) before_round(local.size());
-    dt.insert(points, std::span(local).subspan(inserted), /*needed=*/false);
+    dt.insert(std::span(local_points).subspan(inserted), std::span(local).subspan(inserted), /*needed=*/false);
     inserted = local.size();
     if (dt.dimension() < 3) {
-      if (local.size() == points.size()) {  // the whole set is degenerate: delaunay_3d says how
-        std::vector<Point3> p(points.begin(), points.end());
+      if (local.size() == point_count) {  // the whole set is degenerate: delaunay_3d says how
+        std::vector<Point3> p = local_points;
         std::sort(p.begin(), p.end(), [](const Point3& x, const Point3& y) { return lex_less(x, y); });
         delaunay_3d(p);
         throw std::logic_error("certified_tile_delaunay: a degenerate point set was triangulated");
@@ -372,25 +398,33 @@ TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const Point
       widen_halo(std::max(2 * h, scale * 1e-3));  // too few or coplanar points here: a wider halo
       continue;
     }
-    missing.clear();
+    missing.clear(), missing_points.clear();
     if (!halo.contains(global))
       for (const GrowingDt3::OpenCell& cell : dt.open_cells())
         if (certify(cell)) dt.mark_final(cell);  // final: no later fetch can remove it
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
+    local_points.insert(local_points.end(), missing_points.begin(), missing_points.end());
     for (VertexId v : missing) mark[v] = kHalo;
     if (out.rounds >= fallback.patient) per_cell = std::max<std::size_t>(per_cell, 16);
-    if (out.rounds >= fallback.impatient) per_cell = std::min<std::size_t>(2 * per_cell, points.size());
+    if (out.rounds >= fallback.impatient) per_cell = std::min<std::size_t>(2 * per_cell, point_count);
     if (out.rounds >= fallback.last) widen_halo(2 * h);
   }
-  std::sort(local.begin(), local.end());
+  // Held points in id order: their ranks sorted by id, then both lists in that order.
+  std::vector<std::uint32_t> order(local.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return local[a] < local[b]; });
+  std::vector<VertexId> ids(local.size());
   std::vector<Point3> p(local.size());
   out.owned.assign(local.size(), 0);
-  for (std::size_t i = 0; i < local.size(); ++i) p[i] = points[local[i]], out.owned[i] = mark[local[i]] == kOwned;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    ids[i] = local[order[i]], p[i] = local_points[order[i]], out.owned[i] = mark[ids[i]] == kOwned;
   for (VertexId v : local) mark[v] = kNotHeld;  // every mark set is in `local` now
   marks.set_clean();
-  out.dt = dt.flatten(local, std::move(p));
-  out.global = std::move(local);
+  std::vector<VertexId>().swap(local);
+  std::vector<Point3>().swap(local_points);
+  out.dt = dt.flatten(ids, std::move(p));
+  out.global = std::move(ids);
   return out;
 }
 

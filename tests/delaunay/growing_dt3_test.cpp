@@ -26,14 +26,19 @@ void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t need
   std::sort(order.begin(), order.end(), [&](VertexId a, VertexId b) {
     return points[a].x + points[a].y < points[b].x + points[b].y || (points[a].x + points[a].y == points[b].x + points[b].y && a < b);
   });
+  auto at_ids = [&](std::span<const VertexId> ids) {
+    std::vector<Point3> p;
+    for (VertexId v : ids) p.push_back(points[v]);
+    return p;
+  };
   GrowingDt3 dt;
-  dt.insert(points, std::span(order).first(needed), true);
+  dt.insert(at_ids(std::span(order).first(needed)), std::span(order).first(needed), true);
   std::size_t at = needed;
   std::uniform_int_distribution<int> coin(0, 2);
   int rounds = 0;
   while (at < order.size()) {
     const std::size_t n = std::min(batch, order.size() - at);
-    dt.insert(points, std::span(order).subspan(at, n), false);
+    dt.insert(at_ids(std::span(order).subspan(at, n)), std::span(order).subspan(at, n), false);
     at += n;
     if (dt.dimension() < 3) continue;
     const auto open = dt.open_cells();

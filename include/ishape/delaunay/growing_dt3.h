@@ -34,7 +34,8 @@ class GrowingDt3 {
   GrowingDt3(const GrowingDt3&) = delete;
   GrowingDt3& operator=(const GrowingDt3&) = delete;
 
-  // Inserts points[ids[i]] (distinct, not yet inserted) with global id ids[i].
+  // Inserts points[i] with global id ids[i] (distinct, not yet inserted): the caller holds the
+  // coordinates of what it inserts, not the whole input.
   void insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed);
   int dimension() const;  // -1 when empty, 3 once four points span space
 

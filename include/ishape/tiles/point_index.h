@@ -67,16 +67,17 @@ class PointIndex {
   // holds) instead of visiting them one by one. Thread-safe: tiles ask it concurrently.
   std::size_t nearest(const std::array<double, 3>& center, std::size_t k, VertexId* ids, double* d2,
                       const Box3* skip = nullptr) const;
-  // The k points nearest to `center` at squared distance at most r2 that accept(id) takes,
-  // outside `skip` (closed) when given, nearest first (ties by id); returns how many. accept is
-  // asked only of points that may still be among them, nearest first as far as the k-d tree's
-  // order allows: one search where a growing k-nearest query would start again.
+  // The k points nearest to `center` at squared distance at most r2 that accept(id) (or
+  // accept(id, point)) takes, outside `skip` (closed) when given, nearest first (ties by id), with
+  // their points into `points` when given; returns how many. accept is asked only of points that
+  // may still be among them, nearest first as far as the k-d tree's order allows: one search where
+  // a growing k-nearest query would start again.
   template <class F>
   std::size_t nearest_accepted(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids, double* d2,
-                               F&& accept, const Box3* skip = nullptr) const {
-    return nearest_accepted_impl(center, r2, k, ids, d2, &call<std::remove_reference_t<F>>, &accept, skip);
+                               F&& accept, const Box3* skip = nullptr, Point3* points = nullptr) const {
+    return nearest_accepted_impl(center, r2, k, ids, d2, points, &call<std::remove_reference_t<F>>, &accept, skip);
   }
-  // Calls f(id) for every point inside `b` (closed), in the tree's order.
+  // Calls f(id) (or f(id, point)) for every point inside `b` (closed), in the tree's order.
   template <class F>
   void for_each_in(const Box3& b, F&& f) const;
 
@@ -137,9 +138,15 @@ class PointIndex {
 
  private:
   template <class F>
-  static bool call(void* f, VertexId id) { return (*static_cast<F*>(f))(id); }
+  static bool call(void* f, VertexId id, const Point3& p) {
+    if constexpr (std::is_invocable_v<F&, VertexId, const Point3&>)
+      return (*static_cast<F*>(f))(id, p);
+    else
+      return (*static_cast<F*>(f))(id);
+  }
   std::size_t nearest_accepted_impl(const std::array<double, 3>& center, double r2, std::size_t k, VertexId* ids,
-                                    double* d2, bool (*accept)(void*, VertexId), void* f, const Box3* skip) const;
+                                    double* d2, Point3* points, bool (*accept)(void*, VertexId, const Point3&), void* f,
+                                    const Box3* skip) const;
 
   Box3 box_;
   struct Tree;
@@ -174,7 +181,11 @@ void PointIndex::for_each_in(const Box3& b, F&& f) const {
       },
       [] { return inf; },
       [&](VertexId id, const Point3& p) {
-        if (b.contains(p)) f(id);
+        if (!b.contains(p)) return false;
+        if constexpr (std::is_invocable_v<F&, VertexId, const Point3&>)
+          f(id, p);
+        else
+          f(id);
         return false;
       });
 }

@@ -48,16 +48,23 @@ struct HaloRounds {
 // estimated from the spacing of the owned points (k nearest neighbours, nanoflann).
 // `before_round`, if given, is told before each round how many points the tile will hold after
 // it (the tiled run claims their memory there, and may wait: tiles/flight_budget.h).
+// The tile holds only the points it needs: its owned points, given with their ids, and the
+// halo's, which come with the index's answers; `point_count` is the size of the whole input.
+TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& buckets, const Box3& tile,
+                                     std::span<const VertexId> owned, std::span<const Point3> owned_points,
+                                     double initial_halo = -1, const HaloRounds& fallback = {},
+                                     const std::function<void(std::size_t held)>& before_round = {});
+// The same, the owned points taken from all `points` (which `buckets` index).
 TileDelaunay certified_tile_delaunay(std::span<const Point3> points, const PointIndex& buckets,
                                      const Box3& tile, std::span<const VertexId> owned,
                                      double initial_halo = -1, const HaloRounds& fallback = {},
                                      const std::function<void(std::size_t held)>& before_round = {});
 
-// Owned-point spacing estimate: twice the 90th percentile of the distance to the 8th nearest
+// Owned-point spacing estimate (the owned points given): twice the 90th percentile of the distance to the 8th nearest
 // owned neighbour over a sample of at most 256 owned points. With fewer than 9 owned points (a
 // tile that catches a few points at its corner), twice the largest distance to the 8th nearest
 // of all points (`index`): the tile's diagonal, as before, made the halo box of a 5-point tile
 // of a 2·10^7-point sample hold 984 651 points (1.3 GB).
-double estimate_halo(std::span<const Point3> points, const PointIndex& index, std::span<const VertexId> owned);
+double estimate_halo(const PointIndex& index, std::span<const Point3> owned);
 
 }  // namespace ishape
