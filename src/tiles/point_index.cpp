@@ -1,14 +1,20 @@
 #include "ishape/tiles/point_index.h"
 
+#include <fcntl.h>
 #include <nanoflann.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
+
+#include "ishape/core/errors.h"
 
 namespace ishape {
 
@@ -87,6 +93,7 @@ struct PointIndex::Tree {
   std::vector<std::uint32_t> page_begin;
   Forest* forest = nullptr;
   std::uint32_t first_page = 0;  // the forest's index of its first page
+  std::uint64_t file_offset = 0;  // where its points are in the forest's page file, in leaf order
   // Entries [begin, …) of the page a query is in: data[i − begin] is entry i (none above pages).
   struct Page {
     const Entry* data = nullptr;
@@ -98,9 +105,10 @@ struct PointIndex::Tree {
     for (std::size_t i = 0; i < points.size(); ++i) entries[i] = {points[i], VertexId(i)};
     build_nodes();
   }
-  Tree(std::span<const Point3> points, std::span<const VertexId> ids) {  // over these points only
+  // Over the points of `ids` only: `points` are all the points, or (own_points) those of `ids`.
+  Tree(std::span<const Point3> points, std::span<const VertexId> ids, bool own_points) {
     entries.resize(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) entries[i] = {points[ids[i]], ids[i]};
+    for (std::size_t i = 0; i < ids.size(); ++i) entries[i] = {points[own_points ? i : ids[i]], ids[i]};
     build_nodes();
   }
   void build_nodes() {
@@ -113,7 +121,7 @@ struct PointIndex::Tree {
            page_begin.size() * sizeof(std::uint32_t);
   }
   // Keeps the nodes and the ids in leaf order, and drops the entries: a forest's pages gather
-  // them again from the points (Forest::page).
+  // them again from the points, or read them from its page file (Forest::page).
   void to_pages(Forest* f, std::uint32_t first) {
     forest = f, first_page = first;
     ids.resize(entries.size());
@@ -346,6 +354,48 @@ struct PointIndex::Tree {
   }
 };
 
+namespace {
+// A forest's points on disk: a file that is unlinked as soon as it is created, so it goes with the
+// process however that ends; read and written at offsets from any thread.
+class PageFile {
+ public:
+  PageFile() = default;
+  explicit PageFile(const std::string& dir) {
+    std::string name = (dir.empty() ? std::string("/tmp") : dir) + "/point-index-XXXXXX";
+    fd_ = ::mkstemp(name.data());
+    if (fd_ < 0) throw OutputError(name + ": cannot create the points' page file: " + std::strerror(errno));
+    ::unlink(name.c_str());
+    name_ = name;
+  }
+  ~PageFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  PageFile(const PageFile&) = delete;
+  PageFile& operator=(const PageFile&) = delete;
+  bool open() const { return fd_ >= 0; }
+  void write(const void* data, std::size_t bytes, std::uint64_t at) {
+    for (std::size_t done = 0; done < bytes;) {
+      const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, bytes - done, off_t(at + done));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw OutputError(name_ + ": cannot write the points' page file (disk full?): " + std::strerror(errno));
+      done += std::size_t(n);
+    }
+  }
+  void read(void* data, std::size_t bytes, std::uint64_t at) const {
+    for (std::size_t done = 0; done < bytes;) {
+      const ssize_t n = ::pread(fd_, static_cast<char*>(data) + done, bytes - done, off_t(at + done));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw OutputError(name_ + ": cannot read the points' page file back: " + std::strerror(errno));
+      done += std::size_t(n);
+    }
+  }
+
+ private:
+  int fd_ = -1;
+  std::string name_;
+};
+}  // namespace
+
 // The forest: a k-d tree per group (a tile's own points) under a tree of the groups' tight boxes,
 // in preorder like the trees' nodes. A query walks the groups' tree as it walks a k-d tree's
 // upper nodes and, in a group, that group's tree, with the same bounds and the same k best, so it
@@ -364,7 +414,8 @@ struct PointIndex::Forest {
     std::atomic<std::uint64_t> last_use = 0;
     std::mutex gathering;
   };
-  std::span<const Point3> points;
+  std::span<const Point3> points;            // what pages are gathered from, or
+  PageFile file;                             // what they are read from
   std::vector<std::unique_ptr<Tree>> trees;  // per group
   std::vector<Group> nodes;
   std::unique_ptr<Slot[]> slots;  // per page of all trees
@@ -378,9 +429,30 @@ struct PointIndex::Forest {
   Forest(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups, std::size_t cache_bytes)
       : points(points), trees(groups.size()), cache_bytes(cache_bytes) {
     tbb::parallel_for(std::size_t(0), groups.size(), [&](std::size_t i) {
-      trees[i] = std::make_unique<Tree>(points, groups[i]);
+      trees[i] = std::make_unique<Tree>(points, groups[i], false);
       trees[i]->to_pages(this, 0);
     });
+    finish();
+  }
+  // Each group's points from read_group; each tree writes them, in its leaf order, to a page
+  // file in `dir`, which the pages are read from.
+  Forest(std::span<const std::span<const VertexId>> groups, const PointIndex::GroupReader& read_group,
+         std::size_t cache_bytes, const std::string& dir)
+      : file(dir), trees(groups.size()), cache_bytes(cache_bytes) {
+    std::vector<std::uint64_t> offset(groups.size() + 1, 0);
+    for (std::size_t i = 0; i < groups.size(); ++i) offset[i + 1] = offset[i] + groups[i].size() * sizeof(Point3);
+    tbb::parallel_for(std::size_t(0), groups.size(), [&](std::size_t i) {
+      std::vector<Point3> p(groups[i].size());
+      read_group(i, p);
+      trees[i] = std::make_unique<Tree>(p, groups[i], true);
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = trees[i]->entries[k].p;
+      file.write(p.data(), p.size() * sizeof(Point3), offset[i]);
+      trees[i]->file_offset = offset[i];
+      trees[i]->to_pages(this, 0);
+    });
+    finish();
+  }
+  void finish() {
     for (const auto& t : trees) t->first_page = std::uint32_t(pages), pages += t->page_begin.size();
     slots.reset(new Slot[pages]);
     for (const auto& t : trees) resident += t->bytes();
@@ -439,7 +511,13 @@ struct PointIndex::Forest {
       if ((e = s.entries.load())) return e;
       const std::uint32_t b = tree.page_begin[page], end = tree.page_end(page);
       auto v = std::make_shared<std::vector<Tree::Entry>>(end - b);
-      for (std::uint32_t i = b; i < end; ++i) (*v)[i - b] = {points[tree.ids[i]], tree.ids[i]};
+      if (file.open()) {
+        std::vector<Point3> p(end - b);
+        file.read(p.data(), p.size() * sizeof(Point3), tree.file_offset + std::uint64_t(b) * sizeof(Point3));
+        for (std::uint32_t i = b; i < end; ++i) (*v)[i - b] = {p[i - b], tree.ids[i]};
+      } else {
+        for (std::uint32_t i = b; i < end; ++i) (*v)[i - b] = {points[tree.ids[i]], tree.ids[i]};
+      }
       e = std::move(v);
       s.last_use = ++clock;
       s.entries.store(e);
@@ -577,6 +655,28 @@ PointIndex::PointIndex(std::span<const Point3> points, std::span<const std::span
     : forest_(std::make_unique<Forest>(points, groups, cache_bytes)) {
   const double inf = std::numeric_limits<double>::infinity();
   box_ = forest_->nodes.empty() ? Box3{{inf, inf, inf}, {-inf, -inf, -inf}} : forest_->nodes[0].box;
+}
+
+PointIndex::PointIndex(std::span<const std::span<const VertexId>> groups, const GroupReader& read_group,
+                       std::size_t cache_bytes, const std::string& page_dir)
+    : forest_(std::make_unique<Forest>(groups, read_group, cache_bytes, page_dir)) {
+  const double inf = std::numeric_limits<double>::infinity();
+  box_ = forest_->nodes.empty() ? Box3{{inf, inf, inf}, {-inf, -inf, -inf}} : forest_->nodes[0].box;
+}
+
+void PointIndex::group_points(std::size_t group, std::span<Point3> out) const {
+  const Tree& t = *forest_->trees[group];
+  if (out.size() != t.ids.size()) throw std::logic_error("PointIndex::group_points: not the group's size");
+  std::vector<Point3> leaf(t.ids.size());
+  if (forest_->file.open())
+    forest_->file.read(leaf.data(), leaf.size() * sizeof(Point3), t.file_offset);
+  else
+    for (std::size_t i = 0; i < leaf.size(); ++i) leaf[i] = forest_->points[t.ids[i]];
+  // In id order: a group's ids are ascending, so each id's rank among them is its place.
+  std::vector<VertexId> sorted(t.ids);
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < leaf.size(); ++i)
+    out[std::size_t(std::lower_bound(sorted.begin(), sorted.end(), t.ids[i]) - sorted.begin())] = leaf[i];
 }
 
 PointIndex::CacheStats PointIndex::cache_stats() const {

@@ -188,14 +188,24 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   // The points' index serves the triangulations only: a k-d tree per tile over its owned points,
   // whose copies of the points are gathered page by page as the searches reach them and dropped
   // past options.index_cache_bytes (one tree over all points held 41-46 bytes a point for the
-  // whole phase, this about 16 and the pages). A resumed run builds it only when a tile has to be
-  // triangulated.
+  // whole phase, this about 16 and the pages). With a store, the pages are read from a file of
+  // the points in the work directory, not gathered from the input, and so are the tiles' own
+  // points. A resumed run builds it only when a tile has to be triangulated.
   std::vector<std::span<const VertexId>> groups;
   for (const Tile& t : tiles) groups.push_back(t.owned);
   std::optional<PointIndex> index;
   std::once_flag index_built;
   auto point_index = [&]() -> const PointIndex& {
-    std::call_once(index_built, [&] { index.emplace(points, groups, options.index_cache_bytes); });
+    std::call_once(index_built, [&] {
+      if (!options.store) {
+        index.emplace(points, groups, options.index_cache_bytes);
+        return;
+      }
+      const PointIndex::GroupReader read = [&](std::size_t g, std::span<Point3> out) {
+        for (std::size_t k = 0; k < out.size(); ++k) out[k] = points[groups[g][k]];
+      };
+      index.emplace(groups, read, options.index_cache_bytes, options.store->dir());
+    });
     return *index;
   };
   if (!(options.store && options.resume)) point_index();
@@ -253,8 +263,10 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (!done) {
       std::function<void(std::size_t)> before_round;
       if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
-      t.td = certified_tile_delaunay(points, point_index(), r.grid.tile_box(grid_id[i]), t.owned, options.initial_halo,
-                                     HaloRounds{}, before_round);
+      std::vector<Point3> owned_points(t.owned.size());
+      point_index().group_points(i, owned_points);
+      t.td = certified_tile_delaunay(points.size(), point_index(), r.grid.tile_box(grid_id[i]), t.owned, owned_points,
+                                     options.initial_halo, HaloRounds{}, before_round);
       if (options.store) {
         TileRecord rec;
         rec.tile = grid_id[i];

@@ -1,12 +1,14 @@
 // The point index the tiles fetch from, against brute force: the points in a box, nearest points with and without a
 // skipped box, the nearest points a filter accepts within a radius, and the branch-and-bound search (a hull facet's best
 // neighbour beyond its plane; every point beyond a plane; stopping early); a tree independent of the number of threads
-// that built it; the tiles' forest of trees with pages, which answers as the one tree does.
+// that built it; the tiles' forest of trees with pages (gathered or read from a file), which answers as the one tree
+// does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <span>
 #include <vector>
@@ -376,14 +378,31 @@ TEST(PointIndex, AForestOfTilesAnswersAsOneTreeWhateverItsCacheAndThreads) {
   constexpr int kQueries = 300;
   std::vector<Answer> expected(kQueries);
   for (int q = 0; q < kQueries; ++q) expected[q] = ask(one, q);
+  // Its pages gathered from the points, or read from its page file (built from each group's
+  // points alone): the same answers, and each group's points back in id order.
+  const PointIndex::GroupReader read_group = [&](std::size_t g, std::span<Point3> out) {
+    ASSERT_EQ(out.size(), groups[g].size());
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = p[groups[g][k]];
+  };
+  for (const bool on_disk : {false, true})
   for (std::size_t cache : {std::size_t(0), std::size_t(1), std::size_t(200000)}) {
-    const PointIndex forest(p, groups, cache);
+    std::optional<PointIndex> built;
+    if (on_disk)
+      built.emplace(groups, read_group, cache, ::testing::TempDir());
+    else
+      built.emplace(p, groups, cache);
+    const PointIndex& forest = *built;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      std::vector<Point3> back(groups[g].size());
+      forest.group_points(g, back);
+      for (std::size_t k = 0; k < back.size(); ++k) ASSERT_EQ(back[k], p[groups[g][k]]) << "group " << g;
+    }
     EXPECT_EQ(forest.box().lo, one.box().lo);
     EXPECT_EQ(forest.box().hi, one.box().hi);
     std::vector<Answer> got(kQueries);
     tbb::task_arena two(2);
     two.execute([&] { tbb::parallel_for(0, kQueries, [&](int q) { got[q] = ask(forest, q); }); });
-    for (int q = 0; q < kQueries; ++q) EXPECT_TRUE(got[q] == expected[q]) << "cache " << cache << ", query " << q;
+    for (int q = 0; q < kQueries; ++q) EXPECT_TRUE(got[q] == expected[q]) << "on disk " << on_disk << ", cache " << cache << ", query " << q;
     const PointIndex::CacheStats stats = forest.cache_stats();
     // 30 000 points in pages of at most 2 048: at least 15 pages; with the one-byte cache each
     // page is gathered again and again, and at most the pages the two threads are in stay.

@@ -1,9 +1,11 @@
 // include/ishape/tiles/point_index.h
 #pragma once
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -48,6 +50,16 @@ class PointIndex {
   // instead of 41-46 bytes a point (docs/tiles.md, session 21). Each point in at most one group.
   PointIndex(std::span<const Point3> points, std::span<const std::span<const VertexId>> groups,
              std::size_t cache_bytes);
+  // The same forest without the whole input: read_group(g, out) gives group g's points in the
+  // order of its ids (called once per group, from several threads), and the pages are read from a
+  // file of them in the trees' order, created in `page_dir` (empty: /tmp) and unlinked at once, so
+  // it goes with the index however the process ends (24 bytes a point on disk). OutputError
+  // when that file cannot be written or read.
+  using GroupReader = std::function<void(std::size_t group, std::span<Point3> out)>;
+  PointIndex(std::span<const std::span<const VertexId>> groups, const GroupReader& read_group,
+             std::size_t cache_bytes, const std::string& page_dir);
+  // A forest's group g: its points in the order of its ids (ascending), into `out`.
+  void group_points(std::size_t group, std::span<Point3> out) const;
   ~PointIndex();
   PointIndex(const PointIndex&) = delete;
   PointIndex& operator=(const PointIndex&) = delete;
