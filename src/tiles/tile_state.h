@@ -88,14 +88,11 @@ void for_each_tile(tbb::task_arena& arena, std::size_t n, F&& f) {
 // and the pass's arrays, so that two large tiles are not read back at once unbudgeted.
 inline std::uint64_t held_bytes(std::size_t held) { return std::uint64_t(kTileBytesPerHeldPoint * double(held)); }
 
-FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
-                std::vector<std::array<VertexId, 4>> cells);
 // The tile's record from the store, checked to hold its owned points (TileStoreError if not).
-TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
-                       const TilingOptions& options);
+TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, const TilingOptions& options);
 // Makes td present, reading it back from the store when it was dropped.
-void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
-          const TilingOptions& options, std::atomic<std::size_t>& reloads);
+void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, const TilingOptions& options,
+          std::atomic<std::size_t>& reloads);
 // Drops td again unless it is kept in memory.
 void unload(Tile& t);
 
@@ -104,8 +101,7 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
 
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
-                    const OwnerOf& tile_of, std::span<const Point3> points,
-                    const TilingOptions& options, std::optional<FlightBudget>& budget,
+                    const OwnerOf& tile_of, std::size_t point_count, const TilingOptions& options, std::optional<FlightBudget>& budget,
                     std::atomic<std::size_t>& reloads, TiledBc0& r);
 
 }  // namespace ishape::tiles_internal

@@ -22,7 +22,7 @@ constexpr char kTileMagic[8] = {'I', 'S', 'H', 'P', 'T', 'I', 'L', 'E'};
 constexpr char kClosureMagic[8] = {'I', 'S', 'H', 'P', 'C', 'L', 'O', 'S'};
 constexpr char kPiecesMagic[8] = {'I', 'S', 'H', 'P', 'P', 'I', 'E', 'C'};
 // 2: the candidates moved from the triangulation's file to the closure's.
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;  // 3: the points in the tile records
 
 struct Header {
   char magic[8];
@@ -182,7 +182,7 @@ Payload read_file(const std::string& file, const char (&magic)[8], std::uint32_t
 
 // The payload sizes the counts imply (0 for counts a kind of file does not have).
 std::uint64_t tile_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // vertices, cells
-  return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1) + c[1] * sizeof(std::array<VertexId, 4>) +
+  return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1 + sizeof(Point3)) + c[1] * sizeof(std::array<VertexId, 4>) +
                                 sizeof(std::int32_t) + sizeof(double);
 }
 std::uint64_t closure_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // candidates, nodes, picks, foreign
@@ -241,12 +241,15 @@ std::vector<std::uint32_t> TileStore::read_pieces_or_throw(std::uint32_t tile, s
   return pieces;
 }
 
-// The triangulation's payload: global ids, owned flags, cells, rounds, initial halo.
+// The triangulation's payload: global ids, owned flags, points, cells, rounds, initial halo.
 void TileStore::write(const TileRecord& r) const {
+  if (r.owned.size() != r.global.size() || r.points.size() != r.global.size())
+    throw std::logic_error("TileStore::write: a tile record needs an owned flag and a point per vertex");
   PayloadWriter w(path(r.tile), kTileMagic, r.tile, run_key_, {r.global.size(), r.cells.size(), 0, 0},
                   tile_payload_bytes({r.global.size(), r.cells.size(), 0, 0}));
   w.put(r.global.data(), r.global.size());
   w.put(r.owned.data(), r.owned.size());
+  w.put(r.points.data(), r.points.size());
   w.put(r.cells.data(), r.cells.size());
   w.put(&r.rounds, 1);
   w.put(&r.initial_halo, 1);
@@ -263,10 +266,12 @@ TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   r.tile = tile;
   r.global.resize(got.counts[0]);
   r.owned.resize(got.counts[0]);
+  r.points.resize(got.counts[0]);
   r.cells.resize(got.counts[1]);
   Reader in{got.bytes.data()};
   in.get(r.global.data(), r.global.size());
   in.get(r.owned.data(), r.owned.size());
+  in.get(r.points.data(), r.points.size());
   in.get(r.cells.data(), r.cells.size());
   in.get(&r.rounds, 1);
   in.get(&r.initial_halo, 1);

@@ -87,13 +87,6 @@ double default_tile_size(std::span<const Point3> points, std::size_t max_points)
 }
 
 namespace tiles_internal {
-FlatDt3 rebuild(std::span<const Point3> points, const std::vector<VertexId>& global,
-                std::vector<std::array<VertexId, 4>> cells) {
-  std::vector<Point3> p(global.size());
-  for (std::size_t i = 0; i < global.size(); ++i) p[i] = points[global[i]];
-  return flat_dt3_from_cells(std::move(p), std::move(cells));
-}
-
 // Whether a stored record is the tile of these owned points.
 bool holds_owned(const TileRecord& r, const std::vector<VertexId>& owned) {
   std::size_t k = 0;
@@ -102,26 +95,25 @@ bool holds_owned(const TileRecord& r, const std::vector<VertexId>& owned) {
   return k == owned.size();
 }
 
-TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
-                       const TilingOptions& options) {
+TileRecord read_record(const Tile& t, std::uint32_t grid_tile, const TileGrid& grid, const TilingOptions& options) {
   TileRecord r = options.store->read_or_throw(grid_tile);
   // As many owned points as the tile has, each of them in the tile: its owned points.
   std::size_t owned = 0;
   bool ours = r.global.size() == t.held && r.owned.size() == r.global.size();
   for (std::size_t q = 0; ours && q < r.global.size(); ++q)
-    if (r.owned[q]) ++owned, ours = r.global[q] < points.size() && grid.tile_of(points[r.global[q]]) == grid_tile;
+    if (r.owned[q]) ++owned, ours = grid.tile_of(r.points[q]) == grid_tile;
   if (!ours || owned != t.owned_count)
     throw TileStoreError(options.store->path(grid_tile) + ": holds another tile's points");
   return r;
 }
 
-void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, std::span<const Point3> points,
-          const TilingOptions& options, std::atomic<std::size_t>& reloads) {
+void load(Tile& t, std::uint32_t grid_tile, const TileGrid& grid, const TilingOptions& options,
+          std::atomic<std::size_t>& reloads) {
   if (t.kept || t.td.dt.num_cells() > 0) return;
-  TileRecord r = read_record(t, grid_tile, grid, points, options);
+  TileRecord r = read_record(t, grid_tile, grid, options);
   t.td.global = std::move(r.global);
   t.td.owned = std::move(r.owned);
-  t.td.dt = rebuild(points, t.td.global, std::move(r.cells));
+  t.td.dt = flat_dt3_from_cells(std::move(r.points), std::move(r.cells));
   ++reloads;
 }
 
@@ -157,13 +149,13 @@ std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions
 
 namespace {
 // Takes a stored tile instead of computing it, if it holds exactly the tile's owned points.
-bool resume_tile(Tile& t, TileRecord rec, std::span<const Point3> points) {
+bool resume_tile(Tile& t, TileRecord rec) {
   if (!holds_owned(rec, t.owned)) return false;
   t.td.global = std::move(rec.global);
   t.td.owned = std::move(rec.owned);
   t.td.rounds = rec.rounds;
   t.td.initial_halo = rec.initial_halo;
-  t.td.dt = rebuild(points, t.td.global, std::move(rec.cells));
+  t.td.dt = flat_dt3_from_cells(std::move(rec.points), std::move(rec.cells));
   return true;
 }
 
@@ -248,7 +240,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (options.store && options.resume) {
       TileStore::ReadResult got = options.store->read(grid_id[i]);
       if (claim && got.status == TileStore::Status::ok) claim->grow_to(held_bytes(got.record.global.size()));
-      if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record), points)) {
+      if (got.status == TileStore::Status::ok && resume_tile(t, std::move(got.record))) {
         ++resumed, done = true;
       } else if (got.status != TileStore::Status::missing) {
         ++recomputed;
@@ -272,6 +264,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
         rec.tile = grid_id[i];
         rec.global = t.td.global;
         rec.owned = t.td.owned;
+        rec.points = t.td.dt.points;
         rec.cells = t.td.dt.cell_v;
         rec.rounds = t.td.rounds;
         rec.initial_halo = t.td.initial_halo;
@@ -434,7 +427,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     r.triangles.insert(r.triangles.end(), t.bc0_triples.begin(), t.bc0_triples.end());
     std::vector<Triple>().swap(t.bc0_triples);
     if (options.keep_cells) {
-      load(t, grid_id[i], r.grid, points, options, reloads);
+      load(t, grid_id[i], r.grid, options, reloads);
       const FlatDt3& dt = t.td.dt;
       const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
       for (CellId c = 0; c < dt.num_cells(); ++c) {
@@ -464,7 +457,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
   if (options.classify) {
-    classify_tiles(tiles, grid_id, tile_of, points, options, budget, reloads, r);
+    classify_tiles(tiles, grid_id, tile_of, points.size(), options, budget, reloads, r);
     end_phase("classification", nullptr);
   }
   r.reloads = reloads;

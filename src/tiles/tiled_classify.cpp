@@ -31,7 +31,7 @@ namespace {
 using Quad = std::array<VertexId, 4>;
 
 struct Request {  // is this cell outside? (asked of its owner)
-  Quad cell;      // global ids, sorted (the infinite vertex, points.size(), last)
+  Quad cell;      // global ids, sorted (the infinite vertex, point_count, last)
   std::uint32_t from_tile;
   CellId from_cell;  // local in the asking tile
 };
@@ -185,13 +185,13 @@ CellId find_cell(const std::vector<Quad>& cells, const std::vector<VertexId>& gl
 }  // namespace
 
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,
-                    const OwnerOf& tile_of, std::span<const Point3> points,
+                    const OwnerOf& tile_of, std::size_t point_count,
                     const TilingOptions& options, std::optional<FlightBudget>& budget,
                     std::atomic<std::size_t>& reloads, TiledBc0& r) {
   const std::size_t nt = tiles.size();
-  const VertexId global_inf = VertexId(points.size());
+  const VertexId global_inf = VertexId(point_count);
   // BC0 packed while the tiles run (packed_triangles.h), unpacked into the result at the end.
-  PackedTriangles bc0(std::move(r.triangles), points.size());
+  PackedTriangles bc0(std::move(r.triangles), point_count);
   r.triangles = {};
   int in_flight = run_threads();
   if (r.tiles_in_flight > 0) in_flight = r.tiles_in_flight;
@@ -224,7 +224,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     if (budget) claim.emplace(*budget, held_bytes(t.held));
     TileCells cells = cells_of(t.td.dt);
     if (t.td.dt.num_cells() == 0) {  // its cells and ids from the store, the neighbours from the cells
-      TileRecord rec = read_record(t, grid_id[i], tile_of.grid, points, options);
+      TileRecord rec = read_record(t, grid_id[i], tile_of.grid, options);
       t.td.global = std::move(rec.global);
       t.td.owned = std::move(rec.owned);
       cells.read_v = std::move(rec.cells);
@@ -319,7 +319,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   // 3: each tile classifies its part; what it owns goes into the result.
   Bc0Classification& cl = r.classes;
   cl.triangle_deflated.assign(bc0.size(), 0);
-  SmallCounts umbrellas(points.size()), outside_groups(points.size());
+  SmallCounts umbrellas(point_count), outside_groups(point_count);
   struct Owned {
     std::size_t outside_cells = 0, deflated_edges = 0, cells = 0, triangles = 0, edges = 0, bc0_edges = 0;
   };
@@ -334,14 +334,14 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   //    deflated vertices are added at the end).
   std::vector<std::uint32_t> closed_pieces(nt, 0);
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> closed_links(nt);  // (BC0 index, local component)
-  CompactSets deflated(points.size());
-  std::vector<bool> involved(points.size(), false);
+  CompactSets deflated(point_count);
+  std::vector<bool> involved(point_count, false);
   std::mutex components_mutex;
   each_tile("classification, pass 3 of 3", [&](std::size_t i) {
     Tile& t = tiles[i];
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     if (budget) claim.emplace(*budget, held_bytes(t.held));
-    load(t, grid_id[i], tile_of.grid, points, options, reloads);
+    load(t, grid_id[i], tile_of.grid, options, reloads);
     const FlatDt3& dt = t.td.dt;
     const TileView w = view_of(t, cells_of(dt), bc0);
     std::vector<std::uint8_t> outside(dt.num_cells(), 0);
@@ -427,7 +427,7 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     r.bc0_edges += o.bc0_edges;
   }
   for (auto d : cl.triangle_deflated) cl.deflated_triangles += d;
-  for (VertexId v = 0; v < points.size(); ++v) {  // OC
+  for (VertexId v = 0; v < point_count; ++v) {  // OC
     const bool deflated_vertex = outside_groups.above_one(v);
     cl.deflated_vertices += deflated_vertex;
     cl.deflated_components += (involved[v] || deflated_vertex) && deflated.find(v) == v;

@@ -20,7 +20,8 @@ namespace {
 TileRecord sample_record(std::uint32_t tile) {
   TileRecord r;
   r.tile = tile;
-  for (VertexId v = 0; v < 300; ++v) r.global.push_back(3 * v + 1), r.owned.push_back(v % 3 == 0);
+  for (VertexId v = 0; v < 300; ++v)
+    r.global.push_back(3 * v + 1), r.owned.push_back(v % 3 == 0), r.points.push_back({0.5 * v, -1.0 * v, 0.25});
   for (VertexId c = 0; c < 1000; ++c) r.cells.push_back({c % 300, (c + 1) % 300, (c + 7) % 300, 300});
   r.rounds = 3;
   r.initial_halo = 0.125;
@@ -39,6 +40,7 @@ void expect_same(const TileRecord& a, const TileRecord& b) {
   EXPECT_EQ(a.tile, b.tile);
   EXPECT_EQ(a.global, b.global);
   EXPECT_EQ(a.owned, b.owned);
+  EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.cells, b.cells);
   EXPECT_EQ(a.rounds, b.rounds);
   EXPECT_EQ(a.initial_halo, b.initial_halo);

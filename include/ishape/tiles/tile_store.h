@@ -18,6 +18,9 @@ struct TileRecord {
   std::uint32_t tile = 0;                                         // index in the tile grid
   std::vector<VertexId> global;                                   // local -> global id, ascending
   std::vector<std::uint8_t> owned;                                // per local vertex
+  // Per local vertex: a read-back rebuilds the triangulation from the record alone, without the
+  // whole input's coordinates.
+  std::vector<Point3> points;
   std::vector<std::array<VertexId, 4>> cells;                     // canonical order (FlatDt3::cell_v)
   std::int32_t rounds = 0;
   double initial_halo = 0;
