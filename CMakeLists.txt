@@ -33,6 +33,7 @@ add_library(ishape_core
   src/core/huge_pages.cpp
   src/core/max_flow.cpp
   src/core/process_info.cpp
+  src/core/scratch_file.cpp
   src/core/stage_timer.cpp)
 target_include_directories(ishape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ishape_core PUBLIC TBB::tbb)

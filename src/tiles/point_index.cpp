@@ -1,20 +1,16 @@
 #include "ishape/tiles/point_index.h"
 
-#include <fcntl.h>
 #include <nanoflann.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <mutex>
 
-#include "ishape/core/errors.h"
+#include "ishape/core/scratch_file.h"
 
 namespace ishape {
 
@@ -33,6 +29,17 @@ Box3 bounding_box(std::span<const Point3> points) {
     const double c[3] = {p.x, p.y, p.z};
     for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c[k]), b.hi[k] = std::max(b.hi[k], c[k]);
   }
+  return b;
+}
+
+Box3 bounding_box(const PointStream& points) {
+  if (!points.resident.empty() || points.count == 0) return bounding_box(points.resident);
+  const double inf = std::numeric_limits<double>::infinity();
+  Box3 b{{inf, inf, inf}, {-inf, -inf, -inf}};
+  points.for_each_block([&](VertexId, std::span<const Point3> block) {
+    const Box3 c = bounding_box(block);
+    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c.lo[k]), b.hi[k] = std::max(b.hi[k], c.hi[k]);
+  });
   return b;
 }
 
@@ -354,48 +361,6 @@ struct PointIndex::Tree {
   }
 };
 
-namespace {
-// A forest's points on disk: a file that is unlinked as soon as it is created, so it goes with the
-// process however that ends; read and written at offsets from any thread.
-class PageFile {
- public:
-  PageFile() = default;
-  explicit PageFile(const std::string& dir) {
-    std::string name = (dir.empty() ? std::string("/tmp") : dir) + "/point-index-XXXXXX";
-    fd_ = ::mkstemp(name.data());
-    if (fd_ < 0) throw OutputError(name + ": cannot create the points' page file: " + std::strerror(errno));
-    ::unlink(name.c_str());
-    name_ = name;
-  }
-  ~PageFile() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  PageFile(const PageFile&) = delete;
-  PageFile& operator=(const PageFile&) = delete;
-  bool open() const { return fd_ >= 0; }
-  void write(const void* data, std::size_t bytes, std::uint64_t at) {
-    for (std::size_t done = 0; done < bytes;) {
-      const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, bytes - done, off_t(at + done));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw OutputError(name_ + ": cannot write the points' page file (disk full?): " + std::strerror(errno));
-      done += std::size_t(n);
-    }
-  }
-  void read(void* data, std::size_t bytes, std::uint64_t at) const {
-    for (std::size_t done = 0; done < bytes;) {
-      const ssize_t n = ::pread(fd_, static_cast<char*>(data) + done, bytes - done, off_t(at + done));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw OutputError(name_ + ": cannot read the points' page file back: " + std::strerror(errno));
-      done += std::size_t(n);
-    }
-  }
-
- private:
-  int fd_ = -1;
-  std::string name_;
-};
-}  // namespace
-
 // The forest: a k-d tree per group (a tile's own points) under a tree of the groups' tight boxes,
 // in preorder like the trees' nodes. A query walks the groups' tree as it walks a k-d tree's
 // upper nodes and, in a group, that group's tree, with the same bounds and the same k best, so it
@@ -415,7 +380,7 @@ struct PointIndex::Forest {
     std::mutex gathering;
   };
   std::span<const Point3> points;            // what pages are gathered from, or
-  PageFile file;                             // what they are read from
+  ScratchFile file;                          // what they are read from
   std::vector<std::unique_ptr<Tree>> trees;  // per group
   std::vector<Group> nodes;
   std::unique_ptr<Slot[]> slots;  // per page of all trees
@@ -438,7 +403,7 @@ struct PointIndex::Forest {
   // file in `dir`, which the pages are read from.
   Forest(std::span<const std::span<const VertexId>> groups, const PointIndex::GroupReader& read_group,
          std::size_t cache_bytes, const std::string& dir)
-      : file(dir), trees(groups.size()), cache_bytes(cache_bytes) {
+      : file(dir, "the points' page file"), trees(groups.size()), cache_bytes(cache_bytes) {
     std::vector<std::uint64_t> offset(groups.size() + 1, 0);
     for (std::size_t i = 0; i < groups.size(); ++i) offset[i + 1] = offset[i] + groups[i].size() * sizeof(Point3);
     tbb::parallel_for(std::size_t(0), groups.size(), [&](std::size_t i) {
@@ -511,7 +476,7 @@ struct PointIndex::Forest {
       if ((e = s.entries.load())) return e;
       const std::uint32_t b = tree.page_begin[page], end = tree.page_end(page);
       auto v = std::make_shared<std::vector<Tree::Entry>>(end - b);
-      if (file.open()) {
+      if (file.is_open()) {
         std::vector<Point3> p(end - b);
         file.read(p.data(), p.size() * sizeof(Point3), tree.file_offset + std::uint64_t(b) * sizeof(Point3));
         for (std::uint32_t i = b; i < end; ++i) (*v)[i - b] = {p[i - b], tree.ids[i]};
@@ -668,7 +633,7 @@ void PointIndex::group_points(std::size_t group, std::span<Point3> out) const {
   const Tree& t = *forest_->trees[group];
   if (out.size() != t.ids.size()) throw std::logic_error("PointIndex::group_points: not the group's size");
   std::vector<Point3> leaf(t.ids.size());
-  if (forest_->file.open())
+  if (forest_->file.is_open())
     forest_->file.read(leaf.data(), leaf.size() * sizeof(Point3), t.file_offset);
   else
     for (std::size_t i = 0; i < leaf.size(); ++i) leaf[i] = forest_->points[t.ids[i]];

@@ -48,13 +48,12 @@ struct Tile {
   std::vector<Triple> inbox, outbox;
 };
 
-// The tile (its index among the non-empty tiles) owning a point: computed from the grid each
-// time, not stored (4 bytes a point).
+// The tile (its index among the non-empty tiles) owning a point, from one pass over the input:
+// 4 bytes a point, where computing it from the grid needed the coordinates (24).
 struct OwnerOf {
   const TileGrid& grid;
-  const std::vector<std::uint32_t>& slot;  // grid tile -> index among the non-empty tiles
-  std::span<const Point3> points;
-  std::uint32_t operator()(VertexId v) const { return slot[grid.tile_of(points[v])]; }
+  const std::vector<std::uint32_t>& owner;  // per point
+  std::uint32_t operator()(VertexId v) const { return owner[v]; }
 };
 
 inline Triple global_triple(const Tile& t, TriangleId u) {

@@ -18,6 +18,7 @@
 #include "ishape/bc/spanning_triangles.h"
 #include "ishape/core/canonical_hash.h"
 #include "ishape/core/process_info.h"
+#include "ishape/core/scratch_file.h"
 #include "ishape/core/union_find.h"
 #include "ishape/tiles/flight_budget.h"
 #include "ishape/tiles/tile_delaunay.h"
@@ -63,7 +64,11 @@ TileGrid make_tile_grid(const Box3& box, double tile_size) {
 }
 
 double default_tile_size(std::span<const Point3> points, std::size_t max_points) {
-  if (points.size() <= max_points) return 0;
+  return default_tile_size(stream_of(points), max_points);
+}
+
+double default_tile_size(const PointStream& points, std::size_t max_points) {
+  if (points.count <= max_points) return 0;
   const Box3 box = bounding_box(points);
   double side = 0;
   for (int k = 0; k < 3; ++k) side = std::max(side, box.hi[k] - box.lo[k]);
@@ -71,7 +76,9 @@ double default_tile_size(std::span<const Point3> points, std::size_t max_points)
     const TileGrid grid = make_tile_grid(box, s);  // throws beyond 2^24 tiles
     std::vector<std::uint32_t> count(grid.size(), 0);
     std::uint32_t largest = 0;
-    for (const Point3& p : points) largest = std::max(largest, ++count[grid.tile_of(p)]);
+    points.for_each_block([&](VertexId, std::span<const Point3> block) {
+      for (const Point3& p : block) largest = std::max(largest, ++count[grid.tile_of(p)]);
+    });
     return largest <= max_points;
   };
   do side /= 2;
@@ -139,8 +146,14 @@ std::size_t bytes_of(const FlatDt3& dt) {
 }  // namespace
 
 std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions& options) {
+  return tiling_run_key(stream_of(points), options);
+}
+
+std::uint64_t tiling_run_key(const PointStream& points, const TilingOptions& options) {
   SimplexSetHash h;
-  for (const Point3& p : points) h.add(std::array<Point3, 1>{p});
+  points.for_each_block([&](VertexId, std::span<const Point3> block) {
+    for (const Point3& p : block) h.add(std::array<Point3, 1>{p});
+  });
   std::uint64_t key = h.value() ^ (h.count() * 0x9e3779b97f4a7c15ull);
   for (double x : {options.tile_size, options.initial_halo})
     key = checksum64(&key, sizeof key) ^ std::bit_cast<std::uint64_t>(x);
@@ -166,16 +179,63 @@ std::uint64_t closure_bytes(const Tile& t) {
 }  // namespace
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
+  return tiled_local_bc0(stream_of(points), options);
+}
+
+namespace {
+// Each tile's points, in the order of its owned ids, written to a scratch file by one pass over
+// the input (a tile's are contiguous: a block's points sorted by tile, a write per tile it
+// meets), for the points' index to build its trees from without the whole input in memory.
+class TilePointsFile {
+ public:
+  TilePointsFile(const std::string& dir, const PointStream& points, const std::vector<std::uint32_t>& owner,
+                 const std::vector<Tile>& tiles)
+      : file_(dir, "the tiles' points"), offset_(tiles.size() + 1, 0) {
+    for (std::size_t i = 0; i < tiles.size(); ++i) offset_[i + 1] = offset_[i] + tiles[i].owned.size();
+    std::vector<std::uint64_t> next(offset_.begin(), offset_.end() - 1);
+    std::vector<std::pair<std::uint32_t, Point3>> by_tile;
+    points.for_each_block([&](VertexId first, std::span<const Point3> block) {
+      by_tile.resize(block.size());
+      for (std::size_t k = 0; k < block.size(); ++k) by_tile[k] = {owner[first + k], block[k]};
+      std::stable_sort(by_tile.begin(), by_tile.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::vector<Point3> run;
+      for (std::size_t k = 0; k < by_tile.size();) {
+        const std::uint32_t t = by_tile[k].first;
+        run.clear();
+        for (; k < by_tile.size() && by_tile[k].first == t; ++k) run.push_back(by_tile[k].second);
+        file_.write(run.data(), run.size() * sizeof(Point3), next[t] * sizeof(Point3));
+        next[t] += run.size();
+      }
+    });
+  }
+  void read(std::size_t tile, std::span<Point3> out) const {
+    file_.read(out.data(), out.size_bytes(), offset_[tile] * sizeof(Point3));
+  }
+
+ private:
+  ScratchFile file_;
+  std::vector<std::uint64_t> offset_;  // per tile, in points
+};
+}  // namespace
+
+TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options) {
   TiledBc0 r;
+  const std::size_t n = points.count;
+  if (points.resident.empty() && !options.store)
+    throw std::logic_error("tiled_local_bc0: points that are not in memory need a tile store");
   r.grid = make_tile_grid(bounding_box(points), options.tile_size);
   std::vector<std::uint32_t> slot(r.grid.size(), kNone);  // grid tile -> index among non-empty tiles
   std::vector<Tile> tiles;
-  std::vector<std::uint32_t> grid_id;
-  for (VertexId v = 0; v < points.size(); ++v) {
-    const std::uint32_t g = r.grid.tile_of(points[v]);
-    if (slot[g] == kNone) slot[g] = std::uint32_t(tiles.size()), tiles.emplace_back(), grid_id.push_back(g);
-    tiles[slot[g]].owned.push_back(v);  // ascending
-  }
+  std::vector<std::uint32_t> grid_id, owner(n);
+  points.for_each_block([&](VertexId first, std::span<const Point3> block) {
+    for (std::size_t k = 0; k < block.size(); ++k) {
+      const std::uint32_t g = r.grid.tile_of(block[k]);
+      if (slot[g] == kNone) slot[g] = std::uint32_t(tiles.size()), tiles.emplace_back(), grid_id.push_back(g);
+      tiles[slot[g]].owned.push_back(first + VertexId(k));  // ascending
+      owner[first + k] = slot[g];
+    }
+  });
+  std::vector<std::uint32_t>().swap(slot);
   r.tiles = tiles.size();
   // The points' index serves the triangulations only: a k-d tree per tile over its owned points,
   // whose copies of the points are gathered page by page as the searches reach them and dropped
@@ -190,18 +250,24 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   auto point_index = [&]() -> const PointIndex& {
     std::call_once(index_built, [&] {
       if (!options.store) {
-        index.emplace(points, groups, options.index_cache_bytes);
+        index.emplace(points.resident, groups, options.index_cache_bytes);
         return;
       }
-      const PointIndex::GroupReader read = [&](std::size_t g, std::span<Point3> out) {
-        for (std::size_t k = 0; k < out.size(); ++k) out[k] = points[groups[g][k]];
-      };
-      index.emplace(groups, read, options.index_cache_bytes, options.store->dir());
+      if (!points.resident.empty()) {
+        const PointIndex::GroupReader read = [&](std::size_t g, std::span<Point3> out) {
+          for (std::size_t k = 0; k < out.size(); ++k) out[k] = points.resident[groups[g][k]];
+        };
+        index.emplace(groups, read, options.index_cache_bytes, options.store->dir());
+        return;
+      }
+      const TilePointsFile tile_points(options.store->dir(), points, owner, tiles);
+      index.emplace(groups, [&](std::size_t g, std::span<Point3> out) { tile_points.read(g, out); },
+                    options.index_cache_bytes, options.store->dir());
     });
     return *index;
   };
   if (!(options.store && options.resume)) point_index();
-  const OwnerOf tile_of{r.grid, slot, points};
+  const OwnerOf tile_of{r.grid, owner};
   for (const Tile& t : tiles) r.largest_tile = std::max(r.largest_tile, t.owned.size());
   // Tiles in flight: TBB's threads, or fewer when their estimated memory must fit flight_bytes.
   int in_flight = run_threads();
@@ -257,7 +323,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
       if (claim) before_round = [&](std::size_t held) { claim->grow_to(held_bytes(held)); };
       std::vector<Point3> owned_points(t.owned.size());
       point_index().group_points(i, owned_points);
-      t.td = certified_tile_delaunay(points.size(), point_index(), r.grid.tile_box(grid_id[i]), t.owned, owned_points,
+      t.td = certified_tile_delaunay(n, point_index(), r.grid.tile_box(grid_id[i]), t.owned, owned_points,
                                      options.initial_halo, HaloRounds{}, before_round);
       if (options.store) {
         TileRecord rec;
@@ -336,7 +402,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   r.candidates = all.size();
   std::sort(all.begin(), all.end());
   {  // S, in Kruskal's order, into the front of `all`
-    UnionFind uf(points.size());
+    UnionFind uf(n);
     for (const auto& [len2, g] : all) {
       const bool joins = uf.find(g[0]) != uf.find(g[1]) || uf.find(g[0]) != uf.find(g[2]);
       if (!joins) continue;
@@ -429,7 +495,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
     if (options.keep_cells) {
       load(t, grid_id[i], r.grid, options, reloads);
       const FlatDt3& dt = t.td.dt;
-      const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(points.size());
+      const VertexId inf = dt.infinite_vertex(), global_inf = VertexId(n);
       for (CellId c = 0; c < dt.num_cells(); ++c) {
         const auto& v = dt.cell_v[c];
         const VertexId smallest = std::min({v[0], v[1], v[2], v[3]});
@@ -457,7 +523,7 @@ TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& op
   end_phase("gathering", options.classify ? "classification" : nullptr);
   // 5: the classification, tile by tile.
   if (options.classify) {
-    classify_tiles(tiles, grid_id, tile_of, points.size(), options, budget, reloads, r);
+    classify_tiles(tiles, grid_id, tile_of, n, options, budget, reloads, r);
     end_phase("classification", nullptr);
   }
   r.reloads = reloads;

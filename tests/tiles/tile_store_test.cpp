@@ -223,6 +223,44 @@ TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
   std::filesystem::remove_all(dir);
 }
 
+// A run from passes over points it does not hold (as read from disk): the tiles' points go to a
+// file before the index is built, and nothing indexes the input; the same triangles and classes.
+TEST(TileStore, TiledRunFromPassesOverPointsNotInMemoryEqualsTheInMemoryRun) {
+  const std::vector<Point3> points = random_cube(11);
+  TilingOptions memory;
+  memory.tile_size = 0.34;  // 27 tiles
+  memory.classify = true;
+  memory.keep_cells = false;
+  const TiledBc0 ref = tiled_local_bc0(points, memory);
+  ASSERT_GT(ref.tiles, 20u);
+
+  int passes = 0;
+  PointStream stream;
+  stream.count = points.size();
+  stream.for_each_block = [&](const PointStream::Block& f) {
+    ++passes;
+    for (std::size_t at = 0; at < points.size(); at += 700) {
+      const std::vector<Point3> copy(points.begin() + at, points.begin() + std::min(points.size(), at + 700));
+      f(VertexId(at), copy);  // a block that is gone after the call, as one read from a file
+    }
+  };
+  EXPECT_THROW(tiled_local_bc0(stream, memory), std::logic_error);  // not in memory: needs a store
+  const std::string dir = test::temp_dir("store_streamed");
+  const TileStore store(dir, tiling_run_key(stream, memory));
+  EXPECT_EQ(tiling_run_key(stream, memory), tiling_run_key(points, memory));
+  TilingOptions o = memory;
+  o.store = &store;
+  o.keep_bytes = 0;
+  passes = 0;
+  const TiledBc0 streamed = tiled_local_bc0(stream, o);
+  EXPECT_EQ(passes, 3);  // the box, the owners, the tiles' points
+  EXPECT_EQ(streamed.triangles, ref.triangles);
+  test::expect_same_classes(streamed.classes, ref.classes, "from passes over the points");
+  EXPECT_EQ(streamed.delaunay_cells, ref.delaunay_cells);
+  EXPECT_EQ(default_tile_size(stream, 500), default_tile_size(points, 500));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TileStore, TiledRunFromTheStoreEqualsTheInMemoryRun) {
   const std::vector<Point3> points = random_cube(5);
   TilingOptions memory;

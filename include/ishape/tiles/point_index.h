@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "ishape/core/point_stream.h"
 #include "ishape/core/types.h"
 
 namespace ishape {
@@ -32,6 +33,7 @@ struct Box3 {
   double diagonal() const;
 };
 Box3 bounding_box(std::span<const Point3> points);
+Box3 bounding_box(const PointStream& points);  // one pass
 
 // A k-d tree over the points whose nodes keep the tight box of their points: what the tiles'
 // halo certification asks, "which points lie in this box, which may lie in this ball, which are

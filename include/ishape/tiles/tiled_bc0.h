@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "ishape/core/point_stream.h"
 #include "ishape/label/classify_bc0.h"
 #include "ishape/tiles/point_index.h"
 #include "ishape/tiles/tile_store.h"
@@ -63,10 +64,12 @@ inline constexpr double kTileBytesPerHeldPoint = kTileBytesPerOwnedPoint / 2.2;
 // it fits, then bisecting towards the next larger side; 0 when all points fit in one tile.
 // Throws std::invalid_argument if that takes more than 2^24 tiles.
 double default_tile_size(std::span<const Point3> points, std::size_t max_points);
+double default_tile_size(const PointStream& points, std::size_t max_points);  // a pass per side tried
 
 // The key of a tiled run: a hash of the point set, the tile size and the first halo, so a store's
 // files are reused only by the same run.
 std::uint64_t tiling_run_key(std::span<const Point3> points, const TilingOptions& options);
+std::uint64_t tiling_run_key(const PointStream& points, const TilingOptions& options);
 
 // The tile grid: cubes of side `tile_size` from the box's low corner.
 struct TileGrid {
@@ -127,5 +130,10 @@ struct TiledBc0 {
 };
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options);
+// The same from passes over the points (core/point_stream.h), which need not be in memory: then
+// options.store is required, and each tile's points go to a file in its directory before the
+// points' index is built from them (24 bytes a point on disk, removed once the index has read
+// them). The run holds no coordinates but a tile's.
+TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options);
 
 }  // namespace ishape
