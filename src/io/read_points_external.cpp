@@ -11,21 +11,23 @@
 #include <memory>
 
 #include "ishape/core/errors.h"
+#include "ishape/core/scratch_file.h"
 #include "ishape/io/read_mesh.h"
 #include "ishape/io/read_points.h"
 
 namespace ishape {
 
 namespace {
+std::string default_scratch_dir() {
+  const char* tmp = std::getenv("TMPDIR");
+  return tmp && *tmp ? tmp : "/tmp";
+}
+
 // A new directory, removed with everything in it when this goes.
 class SlabDir {
  public:
   explicit SlabDir(const std::string& parent) {
-    std::string base = parent;
-    if (base.empty()) {
-      const char* tmp = std::getenv("TMPDIR");
-      base = tmp && *tmp ? tmp : "/tmp";
-    }
+    const std::string base = parent.empty() ? default_scratch_dir() : parent;
     std::error_code ec;
     std::filesystem::create_directories(base, ec);
     std::string pattern = base + "/ishape-points-XXXXXX";
@@ -63,8 +65,16 @@ std::vector<InputPoint> read_records(const std::string& path, std::uint64_t coun
 }
 }  // namespace
 
-PointSet read_points_external(const std::string& path, const ExternalReadOptions& options,
-                              ExternalReadStats* stats) {
+namespace {
+// The two passes and the slabs; each slab's records are handed to slab(records, input count) in
+// x order, for append_canonical (the slabs in order are the canonical order).
+struct ReadCounts {
+  int dim = 0;
+  std::uint64_t input_count = 0;
+};
+template <class Slab>
+ReadCounts read_in_slabs(const std::string& path, const ExternalReadOptions& options, ExternalReadStats* stats,
+                         Slab&& slab) {
   // Pass 1: count, dimension and every stride-th x (the stride doubles as the sample fills up,
   // so the sample is the same for the same file whatever its size).
   constexpr std::size_t kSample = 1 << 16;
@@ -142,12 +152,7 @@ PointSet read_points_external(const std::string& path, const ExternalReadOptions
   std::vector<InputPoint>().swap(grouped);
   std::vector<std::uint32_t>().swap(slab_of);
 
-  // Each slab sorted and appended, in x order.
-  PointSet set;
-  set.dim = info.has_z && z_varies ? 3 : 2;
-  set.input_count = info.count;
-  set.points.reserve(info.count);
-  set.first_input_index.reserve(info.count);
+  // Each slab sorted and handed on, in x order.
   ExternalReadStats st;
   for (std::size_t s = 0; s < slabs; ++s) {
     if (written[s] == 0) continue;
@@ -155,13 +160,70 @@ PointSet read_points_external(const std::string& path, const ExternalReadOptions
     st.largest_slab = std::max(st.largest_slab, written[s]);
     std::vector<InputPoint> recs = read_records(dir.file(s), written[s]);
     std::filesystem::remove(dir.file(s));
-    append_canonical(recs, set);
+    slab(recs, info.count);
   }
-  set.duplicates_merged = set.input_count - set.points.size();
-  if (set.points.size() < 3)
-    throw InputError("only " + std::to_string(set.points.size()) + " distinct point(s); at least 3 are needed");
   if (stats) *stats = st;
+  return {info.has_z && z_varies ? 3 : 2, info.count};
+}
+
+void require_three(std::size_t points) {
+  if (points < 3) throw InputError("only " + std::to_string(points) + " distinct point(s); at least 3 are needed");
+}
+}  // namespace
+
+PointSet read_points_external(const std::string& path, const ExternalReadOptions& options,
+                              ExternalReadStats* stats) {
+  PointSet set;
+  const ReadCounts c = read_in_slabs(path, options, stats, [&](std::vector<InputPoint>& recs, std::uint64_t input_count) {
+    if (set.points.capacity() == 0) set.points.reserve(input_count), set.first_input_index.reserve(input_count);
+    append_canonical(recs, set);
+  });
+  set.dim = c.dim;
+  set.input_count = c.input_count;
+  set.duplicates_merged = set.input_count - set.points.size();
+  require_three(set.points.size());
   return set;
+}
+
+PointFile read_points_to_file(const std::string& path, const ExternalReadOptions& options, ExternalReadStats* stats) {
+  PointFile f;
+  auto file = std::make_shared<ScratchFile>(options.dir.empty() ? default_scratch_dir() : options.dir,
+                                            "the canonical points");
+  std::uint64_t count = 0;
+  const ReadCounts c = read_in_slabs(path, options, stats, [&](std::vector<InputPoint>& recs, std::uint64_t) {
+    PointSet part;
+    append_canonical(recs, part);
+    file->write(part.points.data(), part.points.size() * sizeof(Point3), count * sizeof(Point3));
+    count += part.points.size();
+  });
+  require_three(count);
+  f.dim = c.dim;
+  f.input_count = c.input_count;
+  f.count = count;
+  f.duplicates_merged = c.input_count - count;
+  f.file = std::move(file);
+  return f;
+}
+
+PointStream PointFile::stream() const {
+  PointStream s;
+  s.count = count;
+  s.for_each_block = [file = file, count = count](const PointStream::Block& f) {
+    constexpr std::size_t kBlock = 1 << 16;
+    std::vector<Point3> block;
+    for (std::uint64_t at = 0; at < count; at += kBlock) {
+      block.resize(std::size_t(std::min<std::uint64_t>(kBlock, count - at)));
+      file->read(block.data(), block.size() * sizeof(Point3), at * sizeof(Point3));
+      f(VertexId(at), block);
+    }
+  };
+  return s;
+}
+
+std::vector<Point3> PointFile::load() const {
+  std::vector<Point3> points(count);
+  if (count > 0) file->read(points.data(), count * sizeof(Point3), 0);
+  return points;
 }
 
 }  // namespace ishape

@@ -278,6 +278,23 @@ TEST(ReadPointsExternal, EqualsTheInMemoryReadOnEveryFormat) {
     EXPECT_EQ(ext.duplicates_merged, 301u);  // 300 copies and the two spellings of the origin
     EXPECT_GT(stats.slabs, 20u);             // 40 distinct x values
     EXPECT_EQ(entries_in(slabs), 0u);        // the slab directory is gone
+    // Left on disk: the same points, loaded or passed over, and nothing in the directory (the
+    // scratch file is unlinked as soon as it is made).
+    const PointFile file = read_points_to_file(dir + name, tiny_slabs(slabs));
+    EXPECT_EQ(entries_in(slabs), 0u);
+    EXPECT_EQ(file.dim, ext.dim);
+    EXPECT_EQ(file.count, ext.points.size());
+    EXPECT_EQ(file.input_count, ext.input_count);
+    EXPECT_EQ(file.duplicates_merged, ext.duplicates_merged);
+    EXPECT_EQ(file.load(), ext.points);
+    std::vector<Point3> passed;
+    const PointStream stream = file.stream();
+    stream.for_each_block([&](VertexId first, std::span<const Point3> block) {
+      EXPECT_EQ(first, passed.size());
+      passed.insert(passed.end(), block.begin(), block.end());
+    });
+    EXPECT_EQ(passed, ext.points);
+    EXPECT_TRUE(stream.resident.empty());
   }
   // Sorted by x in the file: each buffer fills one slab at a time.
   std::vector<Point3> sorted = pts;
@@ -320,6 +337,14 @@ TEST(ReadPointsExternal, BadInputsGiveTheSameErrorsAndLeaveNothing) {
     }
     EXPECT_FALSE(ext_error.empty());
     EXPECT_EQ(ext_error, error_of(path));
+    EXPECT_EQ(entries_in(slabs), 0u);
+    std::string file_error;
+    try {
+      read_points_to_file(path, tiny_slabs(slabs));
+    } catch (const InputError& e) {
+      file_error = e.what();
+    }
+    EXPECT_EQ(file_error, ext_error);
     EXPECT_EQ(entries_in(slabs), 0u);
   }
   ExternalReadOptions o = tiny_slabs("/proc/no-such-dir");

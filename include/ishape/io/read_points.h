@@ -2,9 +2,13 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "ishape/core/canonical_points.h"
+#include "ishape/core/point_stream.h"
+#include "ishape/core/scratch_file.h"
 
 namespace ishape {
 
@@ -48,6 +52,20 @@ struct ExternalReadStats {
   std::uint64_t largest_slab = 0;  // points (duplicates included)
 };
 PointSet read_points_external(const std::string& path, const ExternalReadOptions& options,
+                              ExternalReadStats* stats = nullptr);
+
+// The same set left on disk, for runs that must not hold it (a tiled bc0 under --memory-limit):
+// its points in id order, 24 bytes each, in a scratch file in options.dir (or $TMPDIR, /tmp)
+// that is unlinked at once and goes with the last copy of this (core/scratch_file.h). The input
+// positions are not kept. Throws what read_points_external throws.
+struct PointFile {
+  int dim = 0;
+  std::size_t count = 0, input_count = 0, duplicates_merged = 0;
+  std::shared_ptr<const ScratchFile> file;
+  PointStream stream() const;        // blocks of 65 536 points read from the file
+  std::vector<Point3> load() const;  // all of them, into memory
+};
+PointFile read_points_to_file(const std::string& path, const ExternalReadOptions& options,
                               ExternalReadStats* stats = nullptr);
 
 }  // namespace ishape
