@@ -79,21 +79,12 @@ bool show_progress(const CommonOptions& opts) {
   return !opts.quiet && (opts.progress || isatty(STDERR_FILENO));
 }
 
-PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common) {
-  timer.start("read");
-  // The two-pass read needs a file it can read twice (not a pipe).
-  std::error_code ec;
-  const bool twice = common.memory_limit > 0 && std::filesystem::is_regular_file(path, ec);
-  if (common.memory_limit > 0 && !twice && !common.quiet && std::filesystem::exists(path, ec))
-    std::fprintf(stderr, "ishape: %s is not a regular file: read in one pass, in memory (--memory-limit "
-                 "reads a file twice)\n", path.c_str());
-  if (!twice) {
-    PointSet set = with_file(path, [&] { return read_points(path); });
-    timer.stop();
-    return set;
-  }
-  // Under a memory limit the raw input is never held: two passes, x slabs in the work directory
-  // (io/read_points.h), each slab about a sixteenth of the limit while it is sorted.
+namespace {
+// The two-pass read under --memory-limit (io/read_points.h), with its progress lines; read(options)
+// reads. The raw input is never held: x slabs in the work directory, each about a sixteenth of
+// the limit while it is sorted.
+template <class Read>
+auto read_twice(const std::string& path, const CommonOptions& common, Read&& read) {
   ExternalReadOptions options;
   options.dir = common.work_dir;
   options.slab_points = std::max<std::uint64_t>(1 << 16, common.memory_limit / 16 / sizeof(InputPoint));
@@ -109,22 +100,54 @@ PointSet load_points(const std::string& path, StageTimer& timer, const CommonOpt
       std::fprintf(stderr, "ishape: reading, pass %d of 2: %llu points, %.0f MB in use, %.0f s\n", pass,
                    static_cast<unsigned long long>(done), double(current_rss_bytes()) / 1e6, s);
     };
-  PointSet set = with_file(path, [&] { return read_points_external(path, options); });
+  return with_file(path, [&] { return read(options); });
+}
+
+// The two-pass read needs a file it can read twice (not a pipe).
+bool can_read_twice(const std::string& path, const CommonOptions& common) {
+  std::error_code ec;
+  return common.memory_limit > 0 && std::filesystem::is_regular_file(path, ec);
+}
+}  // namespace
+
+PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common) {
+  timer.start("read");
+  const bool twice = can_read_twice(path, common);
+  std::error_code ec;
+  if (common.memory_limit > 0 && !twice && !common.quiet && std::filesystem::exists(path, ec))
+    std::fprintf(stderr, "ishape: %s is not a regular file: read in one pass, in memory (--memory-limit "
+                 "reads a file twice)\n", path.c_str());
+  PointSet set = twice ? read_twice(path, common, [&](const ExternalReadOptions& o) { return read_points_external(path, o); })
+                       : with_file(path, [&] { return read_points(path); });
   timer.stop();
   return set;
+}
+
+std::optional<PointFile> load_point_file(const std::string& path, StageTimer& timer, const CommonOptions& common) {
+  if (!can_read_twice(path, common)) return std::nullopt;
+  timer.start("read");
+  PointFile file = read_twice(path, common, [&](const ExternalReadOptions& o) { return read_points_to_file(path, o); });
+  timer.stop();
+  return file;
 }
 
 void warn_if_over_memory_limit(const CommonOptions& common) {
   const double peak = double(peak_rss_bytes()), limit = double(common.memory_limit);
   if (common.memory_limit == 0 || common.quiet || peak <= limit) return;
   std::fprintf(stderr,
-               "ishape: warning: peak memory %.0f MB went above --memory-limit %.0f MB (the points and the "
-               "global arrays are not bounded by it; docs/tiles.md)\n",
+               "ishape: warning: peak memory %.0f MB went above --memory-limit %.0f MB (the whole-input "
+               "arrays are not bounded by it; docs/tiles.md)\n",
                peak / 1048576.0, limit / 1048576.0);
 }
 
 nlohmann::json base_report(const std::string& command, const std::string& input,
                            const std::string& output, const PointSet& points,
+                           const StageTimer& timer) {
+  return base_report(command, input, output, counts_of(points), timer);
+}
+
+nlohmann::json base_report(const std::string& command, const std::string& input,
+                           const std::string& output, const PointCounts& points,
                            const StageTimer& timer) {
   nlohmann::json r;
   r["command"] = command;
@@ -133,7 +156,7 @@ nlohmann::json base_report(const std::string& command, const std::string& input,
   r["dimension"] = points.dim;
   r["input_points"] = points.input_count;
   r["duplicates_merged"] = points.duplicates_merged;
-  r["points"] = points.points.size();
+  r["points"] = points.points;
   r["seconds"] = seconds_json(timer);
   r["peak_bytes"] = peak_rss_bytes();
   return r;

@@ -12,6 +12,7 @@
 #include "ishape/core/file_extension.h"
 #include "ishape/core/process_info.h"
 #include "ishape/core/stage_timer.h"
+#include "ishape/io/read_points.h"
 
 namespace ishape::cli {
 
@@ -71,10 +72,15 @@ auto with_file(const std::string& path, F&& f) {
 // Reads and canonicalizes `path`; the timer gets stage "read". With --memory-limit, in two
 // streaming passes through slab files in the work directory (read_points_external): the same set.
 PointSet load_points(const std::string& path, StageTimer& timer, const CommonOptions& common);
+// The same set left on disk (read_points_to_file, in the work directory), for a run that passes
+// over it instead of holding it (a tiled bc0); none without --memory-limit or when `path` cannot
+// be read twice (then load_points reads it into memory).
+std::optional<PointFile> load_point_file(const std::string& path, StageTimer& timer, const CommonOptions& common);
 
 // Under --memory-limit, one warning line when the run's peak resident memory (VmHWM) went above
-// the limit: the limit plans the tiles and the store, but the points and the global arrays
-// (about 120 bytes a point for bc0, the whole triangulation for reconstruct) are not bounded.
+// the limit: the limit plans the tiles and the store, but the whole-input arrays (the points'
+// owners and index, BC0 and its classes for bc0; the points and the whole triangulation for
+// reconstruct) are not bounded.
 void warn_if_over_memory_limit(const CommonOptions& common);
 
 // Seconds per stage and their total, as a JSON object.
@@ -83,6 +89,9 @@ nlohmann::json seconds_json(const StageTimer& timer);
 // The report's common part: command, files, input counts and per-stage seconds.
 nlohmann::json base_report(const std::string& command, const std::string& input,
                            const std::string& output, const PointSet& points,
+                           const StageTimer& timer);
+nlohmann::json base_report(const std::string& command, const std::string& input,
+                           const std::string& output, const PointCounts& points,
                            const StageTimer& timer);
 void write_report(const std::string& path, const nlohmann::json& report);
 

@@ -54,7 +54,7 @@ int run_bc0_2d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   return kOk;
 }
 
-int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
+int run_bc0_3d(const Bc0Options& o, const PointCounts& counts, const PointStream& points, StageTimer& timer) {
   const std::string ext = lower_extension(o.output);
   if (ext != ".ply" && ext != ".off" && ext != ".obj")
     throw UsageError(o.output + ": unknown output extension '" + ext + "' (3D BC0: .ply .off .obj)");
@@ -93,7 +93,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
   timer.stop();
 
   if (!o.common.report_path.empty()) {
-    nlohmann::json rep = base_report("bc0", o.input, o.output, points, timer);
+    nlohmann::json rep = base_report("bc0", o.input, o.output, counts, timer);
     rep["bc0_definition"] = o.bc0;
     rep["delaunay_cells"] = run.cells;
     rep["delaunay_triangles"] = run.triangles;
@@ -113,7 +113,7 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
     std::fprintf(stderr,
                  "ishape: %s: %zu points -> BC0 of %zu triangles (%zu deflated vertices, %zu OC, "
                  "%zu CC), %.3f s -> %s\n",
-                 o.input.c_str(), points.points.size(), bc0_count,
+                 o.input.c_str(), counts.points, bc0_count,
                  r.classes.deflated_vertices, r.classes.deflated_components,
                  r.classes.closed_components, timer.total(), o.output.c_str());
   warn_if_over_memory_limit(o.common);
@@ -123,12 +123,26 @@ int run_bc0_3d(const Bc0Options& o, const PointSet& points, StageTimer& timer) {
 int run_bc0(const Bc0Options& o) {
   const ThreadLimit threads(o.common.threads);
   StageTimer timer(show_progress(o.common));
+  auto only_3d_tiles = [&](int dim) {
+    if (dim == 2 && o.common.tile_size > 0) throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
+  };
+  // Under --memory-limit the points stay on disk, and a tiled run only passes over them
+  // (docs/tiles.md); a 2D set is read back into memory.
+  if (const std::optional<PointFile> file = load_point_file(o.input, timer, o.common)) {
+    only_3d_tiles(file->dim);
+    if (file->dim == 3) return run_bc0_3d(o, file->counts(), file->stream(), timer);
+    PointSet points;
+    points.dim = 2;
+    points.points = file->load();
+    points.input_count = file->input_count, points.duplicates_merged = file->duplicates_merged;
+    return run_bc0_2d(o, points, timer);
+  }
   PointSet points = load_points(o.input, timer, o.common);
   // Nothing here reports input positions (reconstruct's point lists do): 8 bytes a point freed.
   std::vector<std::uint64_t>().swap(points.first_input_index);
-  if (points.dim == 2 && o.common.tile_size > 0)
-    throw UsageError(o.input + ": --tile-size tiles 3D input only (this is 2D)");
-  return points.dim == 2 ? run_bc0_2d(o, points, timer) : run_bc0_3d(o, points, timer);
+  only_3d_tiles(points.dim);
+  return points.dim == 2 ? run_bc0_2d(o, points, timer)
+                         : run_bc0_3d(o, counts_of(points), stream_of(points.points), timer);
 }
 }  // namespace
 

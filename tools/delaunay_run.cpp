@@ -49,18 +49,32 @@ class WorkDir {
 };
 }  // namespace
 
-DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
+namespace {
+// All the points in memory: the stream's own, or read from it.
+std::span<const Point3> resident(const PointStream& points, std::vector<Point3>& loaded) {
+  if (!points.resident.empty() || points.count == 0) return points.resident;
+  loaded.resize(points.count);
+  points.for_each_block([&](VertexId first, std::span<const Point3> block) {
+    std::copy(block.begin(), block.end(), loaded.begin() + first);
+  });
+  return loaded;
+}
+}  // namespace
+
+DelaunayRun delaunay_run(const PointStream& points, const CommonOptions& common, Bc0Kind kind,
                          const std::string& input, StageTimer& timer, bool stitch, bool classify) {
   DelaunayRun run;
+  const std::size_t n = points.count;
+  std::vector<Point3> loaded;  // the points, when a step needs them all and they are on disk
   // Without --tile-size, a memory limit chooses: one tile when a one-tile run fits in it, else
   // tiles of the side plan_tile_memory gives (tiles/memory_plan.h). The stages after the tiles
   // still hold the whole triangulation, which is said (docs/tiles.md).
   const TileMemoryPlan plan = common.memory_limit > 0
-                                  ? plan_tile_memory(points.points.size(), common.memory_limit, worker_threads(common))
+                                  ? plan_tile_memory(n, common.memory_limit, worker_threads(common))
                                   : TileMemoryPlan{};
   double tile_size = common.tile_size;
   if (tile_size < 0 && common.memory_limit > 0 && !plan.one_tile) {
-    tile_size = default_tile_size(points.points, plan.max_tile_points);
+    tile_size = default_tile_size(points, plan.max_tile_points);
     if (!common.quiet && stitch)
       std::fprintf(stderr,
                    "ishape: --memory-limit %.0f MB: tiles of side %g; it bounds the tile phase only: the "
@@ -73,17 +87,17 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   if (tile_size <= 0) {
     keep_freed_memory();  // the one-tile stages reuse their freed arrays (core/huge_pages.h)
     timer.start("delaunay");
-    run.dt = with_file(input, [&] { return delaunay_3d(points.points, worker_threads(common)); });
+    run.dt = with_file(input, [&] { return delaunay_3d(resident(points, loaded), worker_threads(common)); });
     return run;
   }
-  if (points.points.size() < 4)
-    throw InputError(input + ": only " + std::to_string(points.points.size()) +
+  if (n < 4)
+    throw InputError(input + ": only " + std::to_string(n) +
                      " point(s); at least 4 are needed in 3D");
   if (common.memory_limit > 0 && !common.quiet && plan.may_exceed)
     std::fprintf(stderr,
-                 "ishape: warning: --memory-limit %.0f MB may be exceeded: the points, BC0 and its classification "
-                 "stay in memory, about %.0f MB for %zu points (per-tile point files are not built yet)\n",
-                 double(common.memory_limit) / 1048576.0, plan.global_bytes / 1048576.0, points.points.size());
+                 "ishape: warning: --memory-limit %.0f MB may be exceeded: the whole-input arrays (the points' "
+                 "owners and index, BC0 and its classification) stay in memory, about %.0f MB for %zu points\n",
+                 double(common.memory_limit) / 1048576.0, plan.global_bytes / 1048576.0, n);
   TilingOptions options;
   options.tile_size = tile_size;
   options.keep_cells = stitch;
@@ -123,7 +137,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                    double(current_rss_bytes()) / 1e6);
     };
   timer.start("tiles");
-  const TileGrid grid = make_tile_grid(bounding_box(points.points), tile_size);
+  const TileGrid grid = make_tile_grid(bounding_box(points), tile_size);
   if (kind == Bc0Kind::greedy && grid.size() > 1)
     throw UsageError("--bc0 greedy is the one-tile reference (its closure cascades do not tile, "
                      "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(tile_size) +
@@ -135,7 +149,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
   std::optional<TileStore> store;
   if (use_store && grid.size() > 1) {
     work.emplace(common);
-    store.emplace(work->path(), tiling_run_key(points.points, options));
+    store.emplace(work->path(), tiling_run_key(points, options));
     options.store = &*store;
     options.resume = common.resume;
     // Triangulations stay in memory in what the plan leaves them; the others are read back.
@@ -143,11 +157,12 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
     if (!common.quiet)
       options.notice = [](const std::string& line) { std::fprintf(stderr, "ishape: warning: %s\n", line.c_str()); };
   }
-  TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points.points, options); });
+  TiledBc0 tiled = with_file(input, [&] { return tiled_local_bc0(points, options); });
   if (store && !work->keep()) store->remove_files(tiled.grid_tiles);
   if (stitch) {
     timer.start("stitch");
-    run.dt = flat_dt3_from_cells(points.points, std::move(tiled.cells));
+    const std::span<const Point3> all = resident(points, loaded);
+    run.dt = flat_dt3_from_cells(std::vector<Point3>(all.begin(), all.end()), std::move(tiled.cells));
     std::vector<TriangleId> bc0;
     bc0.reserve(tiled.triangles.size());
     for (const auto& v : tiled.triangles) bc0.push_back(triangle_of(run.dt, v));
@@ -169,9 +184,9 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"largest_tile_points", tiled.largest_tile},
                 {"grid", {grid.dims[0], grid.dims[1], grid.dims[2]}},
                 {"tiles", tiled.tiles},
-                {"points_per_tile", double(points.points.size()) / double(tiled.tiles)},
+                {"points_per_tile", double(n) / double(tiled.tiles)},
                 {"halo_rounds", hist},
-                {"local_points_per_point", double(tiled.local_points) / double(points.points.size())},
+                {"local_points_per_point", double(tiled.local_points) / double(n)},
                 {"most_points_held_by_a_tile", tiled.most_held},
                 {"kruskal_candidates", tiled.candidates},
                 {"closure_rounds", tiled.closure_rounds},
@@ -180,7 +195,7 @@ DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc
                 {"closure_work_relative_to_one_tile",
                  tiled.bc0_edges ? double(tiled.closure_edge_scans) / double(tiled.bc0_edges) : 1.0},
                 {"index_pages_gathered", tiled.index_pages_gathered},
-                {"index_points_gathered_per_point", double(tiled.index_points_gathered) / double(points.points.size())},
+                {"index_points_gathered_per_point", double(tiled.index_points_gathered) / double(n)},
                 {"index_peak_bytes", tiled.index_peak_bytes},
                 {"index_tree_bytes", tiled.index_resident_bytes}};
   nlohmann::json phases = nlohmann::json::object();

@@ -7,6 +7,7 @@
 
 #include "cli_common.h"
 #include "ishape/core/bc0_kind.h"
+#include "ishape/core/point_stream.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/label/classify_bc0.h"
 
@@ -30,8 +31,16 @@ struct DelaunayRun {
 // the triangulation, so the whole triangulation is never in memory; with `classify` (ishape
 // check) a stitched tiled run classifies tile by tile too. Tiled runs that classify set
 // bc0_triples and classes.
-DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
+//
+// The points come as passes over them (core/point_stream.h): a tiled run without stitching never
+// holds them; a one-tile or stitched run loads them when they are not in memory.
+DelaunayRun delaunay_run(const PointStream& points, const CommonOptions& common, Bc0Kind kind,
                          const std::string& input, StageTimer& timer, bool stitch = true,
                          bool classify = false);
+inline DelaunayRun delaunay_run(const PointSet& points, const CommonOptions& common, Bc0Kind kind,
+                                const std::string& input, StageTimer& timer, bool stitch = true,
+                                bool classify = false) {
+  return delaunay_run(stream_of(points.points), common, kind, input, timer, stitch, classify);
+}
 
 }  // namespace ishape::cli

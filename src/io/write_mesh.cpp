@@ -35,27 +35,38 @@ void append_xyz(std::string& out, const Point3& p) {
 }  // namespace
 
 void write_mesh(const std::string& path, const PointSet& points, const MeshOutput& m) {
+  write_mesh(path, stream_of(points.points), m);
+}
+
+void write_mesh(const std::string& path, const PointStream& points, const MeshOutput& m) {
   static_assert(std::endian::native == std::endian::little, "binary PLY writer assumes little endian");
   const std::string ext = lower_extension(path);
   if (ext != ".ply" && ext != ".off" && ext != ".obj")
     throw InputError(path + ": unknown mesh extension '" + ext + "' (expected .ply .off .obj)");
-  const auto& P = points.points;
   AtomicFile f(path);
   std::string out;
+  // Every vertex in id order, from one pass.
+  auto each_vertex = [&](auto&& put_vertex) {
+    points.for_each_block([&](VertexId first, std::span<const Point3> block) {
+      for (std::size_t k = 0; k < block.size(); ++k) {
+        put_vertex(first + VertexId(k), block[k]);
+        flush_if_large(f, out);
+      }
+    });
+  };
   if (ext == ".ply") {
     out += "ply\nformat binary_little_endian 1.0\ncomment ishape\nelement vertex " +
-           std::to_string(P.size()) + "\nproperty double x\nproperty double y\nproperty double z\n";
+           std::to_string(points.count) + "\nproperty double x\nproperty double y\nproperty double z\n";
     const bool vprop = !m.vertex_property.empty(), fprop = !m.face_property.empty();
     if (vprop) out += "property uint " + m.vertex_property + "\n";
     out += "element face " + std::to_string(m.faces.size()) +
            "\nproperty list uchar int vertex_indices\n";
     if (fprop) out += "property uchar " + m.face_property + "\n";
     out += "end_header\n";
-    for (std::size_t v = 0; v < P.size(); ++v) {
-      put(out, P[v].x), put(out, P[v].y), put(out, P[v].z);
+    each_vertex([&](VertexId v, const Point3& p) {
+      put(out, p.x), put(out, p.y), put(out, p.z);
       if (vprop) put(out, std::uint32_t(m.vertex_values[v]));
-      flush_if_large(f, out);
-    }
+    });
     for (std::size_t k = 0; k < m.faces.size(); ++k) {
       put(out, std::uint8_t(3));
       for (VertexId v : m.faces[k]) put(out, std::int32_t(v));
@@ -63,24 +74,22 @@ void write_mesh(const std::string& path, const PointSet& points, const MeshOutpu
       flush_if_large(f, out);
     }
   } else if (ext == ".off") {
-    out += "OFF\n" + std::to_string(P.size()) + ' ' + std::to_string(m.faces.size()) + " 0\n";
-    for (const Point3& p : P) {
+    out += "OFF\n" + std::to_string(points.count) + ' ' + std::to_string(m.faces.size()) + " 0\n";
+    each_vertex([&](VertexId, const Point3& p) {
       append_xyz(out, p);
       out += '\n';
-      flush_if_large(f, out);
-    }
+    });
     for (const auto& t : m.faces) {
       out += "3 " + std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
       flush_if_large(f, out);
     }
   } else {
     out += "# ishape\n";
-    for (const Point3& p : P) {
+    each_vertex([&](VertexId, const Point3& p) {
       out += "v ";
       append_xyz(out, p);
       out += '\n';
-      flush_if_large(f, out);
-    }
+    });
     for (const auto& t : m.faces) {
       out += "f " + std::to_string(t[0] + 1) + ' ' + std::to_string(t[1] + 1) + ' ' +
              std::to_string(t[2] + 1) + '\n';

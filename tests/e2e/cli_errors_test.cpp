@@ -311,7 +311,7 @@ TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit
   const Result tiny = run("bc0 " + in + " -o " + roomy + " --memory-limit 64K");
   EXPECT_EQ(tiny.code, 0) << tiny.err;
   EXPECT_NE(tiny.err.find("went above --memory-limit 0 MB"), std::string::npos) << tiny.err;
-  EXPECT_NE(tiny.err.find("may be exceeded: the points"), std::string::npos) << tiny.err;  // said up front too
+  EXPECT_NE(tiny.err.find("may be exceeded: the whole-input arrays"), std::string::npos) << tiny.err;  // said up front too
   EXPECT_EQ(r.err.find("may be exceeded"), std::string::npos) << r.err;                      // not when they fit
   EXPECT_EQ(slurp(one), slurp(roomy));
 }

@@ -19,6 +19,13 @@ struct PointSet {
   std::size_t duplicates_merged = 0;          // input_count - points.size()
 };
 
+// What a report says of a set: its dimension and counts (also of a set left on disk).
+struct PointCounts {
+  int dim = 0;
+  std::size_t points = 0, input_count = 0, duplicates_merged = 0;
+};
+inline PointCounts counts_of(const PointSet& s) { return {s.dim, s.points.size(), s.input_count, s.duplicates_merged}; }
+
 // Sorts `raw` lexicographically and merges exact duplicates (bitwise-equal coordinates after
 // -0.0 is folded into +0.0). `dim` is stored as given.
 PointSet canonicalize(std::vector<Point3> raw, int dim);

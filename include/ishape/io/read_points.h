@@ -62,6 +62,7 @@ struct PointFile {
   int dim = 0;
   std::size_t count = 0, input_count = 0, duplicates_merged = 0;
   std::shared_ptr<const ScratchFile> file;
+  PointCounts counts() const { return {dim, count, input_count, duplicates_merged}; }
   PointStream stream() const;        // blocks of 65 536 points read from the file
   std::vector<Point3> load() const;  // all of them, into memory
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ishape/core/canonical_points.h"
+#include "ishape/core/point_stream.h"
 
 namespace ishape {
 
@@ -24,6 +25,8 @@ struct MeshOutput {
 // rename; shortest round-trip coordinates in the text formats. Throws OutputError, or
 // InputError for an unknown extension.
 void write_mesh(const std::string& path, const PointSet& points, const MeshOutput& mesh);
+// The same, the vertices from a pass over them (a set left on disk, io/read_points.h).
+void write_mesh(const std::string& path, const PointStream& points, const MeshOutput& mesh);
 
 // Writes points only: .xyz (ASCII "x y z"), .ply (binary little endian doubles).
 void write_points(const std::string& path, const std::vector<Point3>& points);
