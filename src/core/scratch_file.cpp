@@ -5,13 +5,17 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "ishape/core/errors.h"
 
 namespace ishape {
 
 ScratchFile::ScratchFile(const std::string& dir, const std::string& what) : what_(what) {
-  std::string name = (dir.empty() ? std::string("/tmp") : dir) + "/ishape-scratch-XXXXXX";
+  const std::string parent = dir.empty() ? std::string("/tmp") : dir;
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);  // a new --work-dir (an error shows below)
+  std::string name = parent + "/ishape-scratch-XXXXXX";
   fd_ = ::mkstemp(name.data());
   if (fd_ < 0) throw OutputError(name + ": cannot create " + what + ": " + std::strerror(errno));
   ::unlink(name.c_str());

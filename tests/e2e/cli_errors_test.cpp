@@ -316,6 +316,29 @@ TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit
   EXPECT_EQ(slurp(one), slurp(roomy));
 }
 
+// Under a memory limit bc0 leaves the points on disk, in the work directory, which it makes when
+// it is new; a 2D set is read back into memory. Both give the files of a run without the limit.
+TEST(CliErrors, AMemoryLimitLeavesThePointsInANewWorkDirectoryAndReadsA2dSetBack) {
+  std::string pts3, pts2;
+  std::uint64_t seed = 12;
+  for (int i = 0; i < 5000 * 3; ++i) pts3 += std::to_string(synth::uniform01(seed)) + (i % 3 == 2 ? "\n" : " ");
+  for (int i = 0; i < 500 * 2; ++i) pts2 += std::to_string(synth::uniform01(seed)) + (i % 2 == 1 ? "\n" : " ");
+  const std::string in3 = file("disk_points.xyz", pts3), in2 = file("disk_points.xy", pts2);
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  ASSERT_EQ(run("bc0 " + in3 + " -o " + dir() + "/disk_one.ply -q").code, 0);
+  const std::string work = dir() + "/disk_work/new/deeper";
+  const Result r = run("bc0 " + in3 + " -o " + dir() + "/disk_tiled.ply -q --tile-size 0.4 --memory-limit 64K --work-dir " + work);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(dir() + "/disk_one.ply"), slurp(dir() + "/disk_tiled.ply"));
+  ASSERT_EQ(run("bc0 " + in2 + " -o " + dir() + "/disk_one.obj -q").code, 0);
+  const Result flat = run("bc0 " + in2 + " -o " + dir() + "/disk_limited.obj -q --memory-limit 1G");
+  EXPECT_EQ(flat.code, 0) << flat.err;
+  EXPECT_EQ(slurp(dir() + "/disk_one.obj"), slurp(dir() + "/disk_limited.obj"));
+}
+
 TEST(CliErrors, AMemoryLimitOnAPipeReadsItOnce) {
   // The two-pass read cannot read a pipe twice: one pass, said in one line, the same result.
   std::string pts;

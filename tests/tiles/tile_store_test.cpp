@@ -258,6 +258,19 @@ TEST(TileStore, TiledRunFromPassesOverPointsNotInMemoryEqualsTheInMemoryRun) {
   test::expect_same_classes(streamed.classes, ref.classes, "from passes over the points");
   EXPECT_EQ(streamed.delaunay_cells, ref.delaunay_cells);
   EXPECT_EQ(default_tile_size(stream, 500), default_tile_size(points, 500));
+  // Resumed from the store with one tile file gone: that tile alone is computed again, from an
+  // index built for it.
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".ist") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), ref.tiles);
+  std::filesystem::remove(files[7]);
+  o.resume = true;
+  const TiledBc0 resumed = tiled_local_bc0(stream, o);
+  EXPECT_EQ(resumed.resumed, ref.tiles - 1);
+  EXPECT_EQ(resumed.triangles, ref.triangles);
+  test::expect_same_classes(resumed.classes, ref.classes, "resumed from passes over the points");
   std::filesystem::remove_all(dir);
 }
 

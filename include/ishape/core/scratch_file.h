@@ -6,8 +6,8 @@
 
 namespace ishape {
 
-// A temporary file for data that does not fit in memory: created in a directory and unlinked at
-// once, so it goes with the process however that ends; read and written at offsets, from any
+// A temporary file for data that does not fit in memory: created in a directory (made if needed)
+// and unlinked at once, so it goes with the process however that ends; read and written at offsets, from any
 // thread. Throws OutputError naming the file when it cannot be created, written (full disk) or
 // read back.
 class ScratchFile {
