@@ -70,7 +70,7 @@ DelaunayRun delaunay_run(const PointStream& points, const CommonOptions& common,
   // tiles of the side plan_tile_memory gives (tiles/memory_plan.h). The stages after the tiles
   // still hold the whole triangulation, which is said (docs/tiles.md).
   const TileMemoryPlan plan = common.memory_limit > 0
-                                  ? plan_tile_memory(n, common.memory_limit, worker_threads(common))
+                                  ? plan_tile_memory(n, common.memory_limit, worker_threads(common), points.resident.empty())
                                   : TileMemoryPlan{};
   double tile_size = common.tile_size;
   if (tile_size < 0 && common.memory_limit > 0 && !plan.one_tile) {

@@ -6,12 +6,12 @@
 
 namespace ishape {
 
-TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads) {
+TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads, bool points_on_disk) {
   TileMemoryPlan p;
   const double limit = double(memory_limit), n = double(points);
   p.one_tile_bytes = kOneTileBytesPerPoint * n;
   p.one_tile = p.one_tile_bytes <= limit;
-  p.global_bytes = kGlobalBytesPerPoint * n;
+  p.global_bytes = (points_on_disk ? kGlobalBytesPerPointOnDisk : kGlobalBytesPerPoint) * n;
   // Larger tiles hold fewer halo points per point and read fewer triangulations back: at 2·10^6
   // points under 2 GiB, 48 tiles instead of the quarter's 137 took 158 s instead of 238.
   p.flight_bytes = std::max<std::uint64_t>(memory_limit / 4,

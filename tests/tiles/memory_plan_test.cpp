@@ -38,6 +38,18 @@ TEST(TileMemoryPlan, LargeInputsKeepAQuarterForTheTilesAndKeepNoTriangulation) {
   EXPECT_EQ(p.index_cache_bytes, 2 * kGiB / 8);  // the pages of the points' index
 }
 
+TEST(TileMemoryPlan, PointsOnDiskLeaveTheTilesWhatTheirArraysDoNotTake) {
+  // 2·10^7 points on disk: 64 bytes a point (1.28 GB) leave room under 2 GiB; the tiles get three
+  // quarters of it (more than the quarter), the kept triangulations the rest, no warning.
+  const TileMemoryPlan p = plan_tile_memory(20000000, 2 * kGiB, 2, true);
+  const double rest = double(2 * kGiB) - 1.28e9;
+  EXPECT_DOUBLE_EQ(p.global_bytes, 1.28e9);
+  EXPECT_NEAR(double(p.flight_bytes), 0.75 * rest, 1.0);
+  EXPECT_GT(p.flight_bytes, 2 * kGiB / 4);
+  EXPECT_NEAR(double(p.keep_bytes), 0.25 * rest, 2.0);
+  EXPECT_FALSE(p.may_exceed);
+}
+
 TEST(TileMemoryPlan, TilesNeverOwnFewerThan16000Points) {
   EXPECT_EQ(plan_tile_memory(1000000, 64u << 20, 2).max_tile_points, 16000u);
 }

@@ -14,6 +14,11 @@ inline constexpr double kOneTileBytesPerPoint = 2600;
 // each, about 1.3 a point) and a union-find (8); after them BC0 (28), the points and the
 // classification's arrays and lists (estimated, about 90 together).
 inline constexpr double kGlobalBytesPerPoint = 120;
+// The same when the points stay on disk (a tiled bc0 under --memory-limit, session 24): at 2·10^7
+// points the tile phase held about 26 bytes a point besides the tiles and the index's pages (the
+// trees' nodes and ids, the owners and owned lists, the mark bytes), and the Kruskal about 40 (the
+// candidates, a union-find, the owners); rounded up.
+inline constexpr double kGlobalBytesPerPointOnDisk = 64;
 
 // How `--memory-limit` is shared by a tiled run (docs/tiles.md, "Tile size and tiles in flight").
 struct TileMemoryPlan {
@@ -32,6 +37,7 @@ struct TileMemoryPlan {
 // quarter of what the arrays leave). The largest tile is what the tiles in flight hold, one per
 // thread at kTileBytesPerOwnedPoint, never below 16 000 points (below that, halos cost more than
 // the tiles save). `memory_limit` > 0.
-TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads);
+TileMemoryPlan plan_tile_memory(std::size_t points, std::uint64_t memory_limit, int threads,
+                                bool points_on_disk = false);
 
 }  // namespace ishape
