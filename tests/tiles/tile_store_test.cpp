@@ -195,15 +195,21 @@ std::vector<Point3> random_cube(std::uint64_t seed) {
   return canonicalize(std::move(raw), 3).points;
 }
 
+// 27 tiles of the unit cube, BC0 classified tile by tile (bc0's run), everything in memory.
+TilingOptions classified_tiles() {
+  TilingOptions o;
+  o.tile_size = 0.34;
+  o.classify = true;
+  o.keep_cells = false;
+  return o;
+}
+
 // The classification's first and third passes read every tile back when none is kept (the first
 // its cells alone, with their neighbours found again): the classes are those of the run that
 // keeps every tile in memory.
 TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
   const std::vector<Point3> points = random_cube(9);
-  TilingOptions memory;
-  memory.tile_size = 0.34;  // 27 tiles
-  memory.classify = true;
-  memory.keep_cells = false;
+  const TilingOptions memory = classified_tiles();
   const TiledBc0 ref = tiled_local_bc0(points, memory);
   ASSERT_GT(ref.tiles, 20u);
   EXPECT_EQ(ref.reloads, 0u);
@@ -227,10 +233,7 @@ TEST(TileStore, ClassificationFromTheStoreEqualsTheInMemoryOne) {
 // file before the index is built, and nothing indexes the input; the same triangles and classes.
 TEST(TileStore, TiledRunFromPassesOverPointsNotInMemoryEqualsTheInMemoryRun) {
   const std::vector<Point3> points = random_cube(11);
-  TilingOptions memory;
-  memory.tile_size = 0.34;  // 27 tiles
-  memory.classify = true;
-  memory.keep_cells = false;
+  const TilingOptions memory = classified_tiles();
   const TiledBc0 ref = tiled_local_bc0(points, memory);
   ASSERT_GT(ref.tiles, 20u);
 
