@@ -64,12 +64,24 @@ void GrowingDt3::Impl::list(Dt::Cell_handle c, std::vector<OpenCell>& open) {
   cell.infinite = dt.is_infinite(c);
   for (int k = 0; k < 4; ++k) cell.key[k] = c->vertex(k) == inf ? kNone : c->vertex(k)->info().id;
   std::sort(cell.key.begin(), cell.key.end());
+  // The points in an order of the vertex set alone, not of CGAL's cell (which depends on the
+  // insertion history): the certification's arithmetic then gives the same answers however
+  // the tile's points were batched.
   if (!cell.infinite) {
-    for (int k = 0; k < 4; ++k) cell.p[k] = to_point(c->vertex(k)->point());
+    std::array<int, 4> at{0, 1, 2, 3};  // CGAL's corners by ascending id
+    std::sort(at.begin(), at.end(), [&](int x, int y) { return c->vertex(x)->info().id < c->vertex(y)->info().id; });
+    int inversions = 0;
+    for (int x = 0; x < 4; ++x)
+      for (int y = x + 1; y < 4; ++y) inversions += at[x] > at[y];
+    if (inversions % 2) std::swap(at[2], at[3]);  // an odd permutation of a positive cell: swap back
+    for (int k = 0; k < 4; ++k) cell.p[k] = to_point(c->vertex(at[k])->point());
   } else {
     const Dt::Cell_handle f = c->neighbor(c->index(inf));
     const int j = f->index(c);
-    for (int k = 0; k < 3; ++k) cell.p[k] = to_point(f->vertex(kOutward[j][k])->point());
+    std::array<Dt::Vertex_handle, 3> v{f->vertex(kOutward[j][0]), f->vertex(kOutward[j][1]), f->vertex(kOutward[j][2])};
+    const int first = int(std::min_element(v.begin(), v.end(), [](auto x, auto y) { return x->info().id < y->info().id; }) - v.begin());
+    std::rotate(v.begin(), v.begin() + first, v.end());  // smallest id first, the same orientation
+    for (int k = 0; k < 3; ++k) cell.p[k] = to_point(v[k]->point());
     cell.p[3] = cell.p[0];
   }
   open.push_back(cell);
@@ -78,18 +90,19 @@ void GrowingDt3::Impl::list(Dt::Cell_handle c, std::vector<OpenCell>& open) {
 GrowingDt3::GrowingDt3() : impl_(std::make_unique<Impl>()) {}
 GrowingDt3::~GrowingDt3() = default;
 
-void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed) {
+void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId> ids, std::size_t needed) {
   if (points.size() != ids.size()) throw std::logic_error("GrowingDt3::insert: as many points as ids are needed");
+  if (needed > ids.size()) throw std::logic_error("GrowingDt3::insert: more needed points than points");
+  if (needed > 0 && impl_->walked) throw std::logic_error("GrowingDt3::insert: needed vertices after open_cells()");
   std::vector<std::pair<Kernel::Point_3, VertexInfo>> batch;
   batch.reserve(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i)
-    batch.emplace_back(Kernel::Point_3(points[i].x, points[i].y, points[i].z), VertexInfo{ids[i], needed, impl_->walked});
+    batch.emplace_back(Kernel::Point_3(points[i].x, points[i].y, points[i].z), VertexInfo{ids[i], i < needed, impl_->walked});
   impl_->dt.insert(batch.begin(), batch.end());  // spatially sorted by CGAL
   if (impl_->walked)
     for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
       if (v->info().fresh) v->info().fresh = false, impl_->fresh.push_back(v);
-  if (!needed) return;
-  if (impl_->walked) throw std::logic_error("GrowingDt3::insert: needed vertices after open_cells()");
+  if (needed == 0) return;
   impl_->needed.clear();
   for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
     if (v->info().needed) impl_->needed.emplace_back(v, false), impl_->least_needed = std::min(impl_->least_needed, v->info().id);
@@ -101,8 +114,16 @@ namespace {
 void require_3d(int dimension) {
   if (dimension != 3) throw std::logic_error("GrowingDt3::open_cells: the triangulation is not 3-dimensional");
 }
+// Keys are distinct (a cell is its vertex set); sorting (key, index) pairs and gathering moves
+// each 128-byte cell once instead of at every step of the sort.
 void sort_by_key(std::vector<GrowingDt3::OpenCell>& open) {
-  std::sort(open.begin(), open.end(), [](const auto& x, const auto& y) { return x.key < y.key; });
+  std::vector<std::pair<std::array<VertexId, 4>, std::uint32_t>> order(open.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = {open[i].key, i};
+  std::sort(order.begin(), order.end());
+  std::vector<GrowingDt3::OpenCell> sorted;
+  sorted.reserve(open.size());
+  for (const auto& [key, i] : order) sorted.push_back(open[i]);
+  open.swap(sorted);
 }
 }  // namespace
 

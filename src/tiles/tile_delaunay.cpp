@@ -171,8 +171,7 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
   };
   widen_halo(h);
   GrowingDt3 dt;
-  dt.insert(owned_points, owned, /*needed=*/true);
-  std::size_t inserted = owned.size();
+  std::size_t inserted = 0;  // the owned points (needed) go in with the first halo, one batch
 
   std::vector<VertexId> near_ids;
   std::vector<double> near_d2;
@@ -386,7 +385,8 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
     ++out.rounds;
     if (out.rounds > 200) throw std::logic_error("certified_tile_delaunay: no certificate after 200 rounds");
     if (before_round) before_round(local.size());
-    dt.insert(std::span(local_points).subspan(inserted), std::span(local).subspan(inserted), /*needed=*/false);
+    dt.insert(std::span(local_points).subspan(inserted), std::span(local).subspan(inserted),
+              inserted == 0 ? owned.size() : 0);
     inserted = local.size();
     if (dt.dimension() < 3) {
       if (local.size() == point_count) {  // the whole set is degenerate: delaunay_3d says how

@@ -18,7 +18,9 @@ std::vector<std::array<VertexId, 4>> keys(const std::vector<GrowingDt3::OpenCell
   return k;
 }
 
-void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t needed, std::size_t batch, unsigned seed) {
+// `together`: the needed points and the first batch go in with one call, as a tile's first round.
+void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t needed, std::size_t batch, unsigned seed,
+                                    bool together = false) {
   std::mt19937_64 rng(seed);
   std::vector<VertexId> order(points.size());
   for (VertexId i = 0; i < order.size(); ++i) order[i] = i;
@@ -32,13 +34,14 @@ void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t need
     return p;
   };
   GrowingDt3 dt;
-  dt.insert(at_ids(std::span(order).first(needed)), std::span(order).first(needed), true);
-  std::size_t at = needed;
+  const std::size_t first = together ? std::min(order.size(), needed + batch) : needed;
+  dt.insert(at_ids(std::span(order).first(first)), std::span(order).first(first), needed);
+  std::size_t at = first;
   std::uniform_int_distribution<int> coin(0, 2);
   int rounds = 0;
   while (at < order.size()) {
     const std::size_t n = std::min(batch, order.size() - at);
-    dt.insert(at_ids(std::span(order).subspan(at, n)), std::span(order).subspan(at, n), false);
+    dt.insert(at_ids(std::span(order).subspan(at, n)), std::span(order).subspan(at, n), 0);
     at += n;
     if (dt.dimension() < 3) continue;
     const auto open = dt.open_cells();
@@ -63,6 +66,8 @@ TEST(GrowingDt3, OpenCellsSinceTheLastCallEqualTheFullWalk) {
   expect_incremental_equals_walk(cube, 400, 150, 1);
   expect_incremental_equals_walk(sphere, 400, 60, 2);
   expect_incremental_equals_walk(sphere, 50, 500, 3);
+  expect_incremental_equals_walk(cube, 400, 150, 5, /*together=*/true);
+  expect_incremental_equals_walk(sphere, 400, 60, 6, /*together=*/true);
   // A grid: cospherical everywhere.
   std::vector<Point3> grid;
   for (int i = 0; i < 9; ++i)

@@ -23,7 +23,8 @@ class GrowingDt3 {
   struct OpenCell {
     std::array<VertexId, 4> key;  // its vertices' global ids ascending; kNone (the infinite vertex) last
     bool infinite;
-    // Finite: its four points, positively oriented. Infinite: p[0..2] its hull facet, ordered
+    // Finite: its four points, positively oriented, by ascending id (the last two swapped when
+    // that order is negative). Infinite: p[0..2] its hull facet, the smallest id first, ordered
     // counter-clockwise seen from outside the hull (the normal (p1-p0)x(p2-p0) points out).
     std::array<Point3, 4> p;
     void* handle;  // valid until the next insert
@@ -34,9 +35,11 @@ class GrowingDt3 {
   GrowingDt3(const GrowingDt3&) = delete;
   GrowingDt3& operator=(const GrowingDt3&) = delete;
 
-  // Inserts points[i] with global id ids[i] (distinct, not yet inserted): the caller holds the
-  // coordinates of what it inserts, not the whole input.
-  void insert(std::span<const Point3> points, std::span<const VertexId> ids, bool needed);
+  // Inserts points[i] with global id ids[i] (distinct, not yet inserted), the first `needed` of
+  // them needed: the caller holds the coordinates of what it inserts, not the whole input. One
+  // call with the needed points and the first halo is one spatially sorted batch (two batches
+  // cost a tile's first round about a quarter more in CGAL).
+  void insert(std::span<const Point3> points, std::span<const VertexId> ids, std::size_t needed);
   int dimension() const;  // -1 when empty, 3 once four points span space
 
   // The open needed cells, each once, ordered by key. Requires dimension 3. The first call walks
