@@ -102,6 +102,7 @@ add_library(ishape_tiles
   src/tiles/tile_delaunay.cpp
   src/tiles/tiled_bc0.cpp
   src/tiles/tile_closure.cpp
+  src/tiles/candidate_runs.cpp
   src/tiles/tiled_classify.cpp
   src/tiles/tile_store.cpp
   src/tiles/exact_sphere.cpp

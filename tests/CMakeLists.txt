@@ -31,6 +31,7 @@ add_executable(ishape_tests
   e2e/ground_truth_2d_test.cpp
   e2e/cli_errors_test.cpp
   e2e/surface_3d_quality_test.cpp
+  tiles/candidate_runs_test.cpp
   tiles/exact_sphere_test.cpp
   tiles/flight_budget_test.cpp
   tiles/memory_plan_test.cpp

@@ -71,9 +71,14 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
   }
   c.foreign.reserve(foreign.size());
   for (const auto& [g, u] : foreign) c.foreign.push_back(g);
-  c.candidates.reserve(spanning.size());
-  for (TriangleId u : spanning) c.candidates.push_back({dt.tri_len2[u], triple(u)});
   return c;
+}
+
+std::vector<Candidate> candidates_of(const TileDelaunay& td, std::span<const TriangleId> spanning) {
+  std::vector<Candidate> out;
+  out.reserve(spanning.size());
+  for (TriangleId u : spanning) out.push_back({td.dt.tri_len2[u], global_triple(td, u)});
+  return out;
 }
 
 }  // namespace ishape::tiles_internal

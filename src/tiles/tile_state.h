@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "candidate_runs.h"
 #include "ishape/tiles/flight_budget.h"
 #include "ishape/tiles/tile_delaunay.h"
 #include "ishape/tiles/tiled_bc0.h"
@@ -56,10 +57,11 @@ struct OwnerOf {
   std::uint32_t operator()(VertexId v) const { return owner[v]; }
 };
 
-inline Triple global_triple(const Tile& t, TriangleId u) {
-  const auto& v = t.td.dt.tri_v[u];
-  return {t.td.global[v[0]], t.td.global[v[1]], t.td.global[v[2]]};
+inline Triple global_triple(const TileDelaunay& td, TriangleId u) {
+  const auto& v = td.dt.tri_v[u];
+  return {td.global[v[0]], td.global[v[1]], td.global[v[2]]};
 }
+inline Triple global_triple(const Tile& t, TriangleId u) { return global_triple(t.td, u); }
 
 // The threads a run may use: the arena's slots, capped by a tbb::global_control (--threads),
 // which the arena's own concurrency does not show.
@@ -97,6 +99,8 @@ void unload(Tile& t);
 
 // The closure's part of a tile: its candidates are `spanning` (local triangle ids).
 TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spanning, std::uint32_t grid_tile);
+// Those candidates for the global Kruskal, with their keys (unsorted).
+std::vector<Candidate> candidates_of(const TileDelaunay& td, std::span<const TriangleId> spanning);
 
 // Step 5 of tiled_local_bc0 with options.classify: fills r.classes and the Delaunay counts.
 void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& grid_id,

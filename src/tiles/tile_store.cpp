@@ -21,8 +21,10 @@ namespace {
 constexpr char kTileMagic[8] = {'I', 'S', 'H', 'P', 'T', 'I', 'L', 'E'};
 constexpr char kClosureMagic[8] = {'I', 'S', 'H', 'P', 'C', 'L', 'O', 'S'};
 constexpr char kPiecesMagic[8] = {'I', 'S', 'H', 'P', 'P', 'I', 'E', 'C'};
-// 2: the candidates moved from the triangulation's file to the closure's.
-constexpr std::uint32_t kVersion = 3;  // 3: the points in the tile records
+// 2: the candidates moved from the triangulation's file to the closure's; 3: the points in the
+// tile records; 4: the candidates out of the closure's file (a run of them per tile, in a scratch
+// file: candidate_runs.h).
+constexpr std::uint32_t kVersion = 4;
 
 struct Header {
   char magic[8];
@@ -185,8 +187,8 @@ std::uint64_t tile_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // ve
   return c[2] || c[3] ? 0 : c[0] * (sizeof(VertexId) + 1 + sizeof(Point3)) + c[1] * sizeof(std::array<VertexId, 4>) +
                                 sizeof(std::int32_t) + sizeof(double);
 }
-std::uint64_t closure_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // candidates, nodes, picks, foreign
-  return c[0] * (sizeof(double) + 3 * sizeof(VertexId)) + c[1] * 24 + c[2] * 8 + c[3] * 12;
+std::uint64_t closure_payload_bytes(const std::array<std::uint64_t, 4>& c) {  // nodes, picks, foreign
+  return c[3] ? 0 : c[0] * 24 + c[1] * 8 + c[2] * 12;
 }
 }  // namespace
 
@@ -278,11 +280,10 @@ TileStore::ReadResult TileStore::read(std::uint32_t tile) const {
   return out;
 }
 
-// The closure's payload: candidates, nodes, node edges, picks, foreign triangles.
+// The closure's payload: nodes, node edges, picks, foreign triangles.
 void TileStore::write(const TileClosure& c) const {
-  const std::array<std::uint64_t, 4> counts{c.candidates.size(), c.nodes.size(), c.picks.size(), c.foreign.size()};
+  const std::array<std::uint64_t, 4> counts{c.nodes.size(), c.picks.size(), c.foreign.size(), 0};
   PayloadWriter w(closure_path(c.tile), kClosureMagic, c.tile, run_key_, counts, closure_payload_bytes(counts));
-  for (const auto& [len2, g] : c.candidates) w.put(&len2, 1), w.put(g.data(), 3);
   w.put(c.nodes.data(), c.nodes.size());
   w.put(c.node_edges.data(), c.node_edges.size());
   w.put(c.picks.data(), c.picks.size());
@@ -297,13 +298,11 @@ TileClosure TileStore::read_closure_or_throw(std::uint32_t tile) const {
   if (got.status == Status::damaged) throw TileStoreError(got.problem);
   TileClosure c;
   c.tile = tile;
-  c.candidates.resize(got.counts[0]);
-  c.nodes.resize(got.counts[1]);
-  c.node_edges.resize(got.counts[1]);
-  c.picks.resize(got.counts[2]);
-  c.foreign.resize(got.counts[3]);
+  c.nodes.resize(got.counts[0]);
+  c.node_edges.resize(got.counts[0]);
+  c.picks.resize(got.counts[1]);
+  c.foreign.resize(got.counts[2]);
   Reader in{got.bytes.data()};
-  for (auto& [len2, g] : c.candidates) in.get(&len2, 1), in.get(g.data(), 3);
   in.get(c.nodes.data(), c.nodes.size());
   in.get(c.node_edges.data(), c.node_edges.size());
   in.get(c.picks.data(), c.picks.size());
@@ -318,17 +317,6 @@ TileClosure TileStore::read_closure_or_throw(std::uint32_t tile) const {
       if (x != kNone && (x & TileClosure::kForeign ? (x & ~TileClosure::kForeign) >= c.foreign.size() : x >= c.nodes.size()))
         throw TileStoreError(file + ": inconsistent closure table");
   return c;
-}
-
-void TileStore::read_candidates_or_throw(std::uint32_t tile,
-                                         std::span<std::pair<double, std::array<VertexId, 3>>> out) const {
-  const std::string file = closure_path(tile);
-  Payload got = read_file(file, kClosureMagic, tile, run_key_, closure_payload_bytes);
-  if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
-  if (got.status == Status::damaged) throw TileStoreError(got.problem);
-  if (got.counts[0] != out.size()) throw TileStoreError(file + ": holds other candidates");
-  Reader in{got.bytes.data()};
-  for (auto& [len2, g] : out) in.get(&len2, 1), in.get(g.data(), 3);
 }
 
 TileRecord TileStore::read_or_throw(std::uint32_t tile) const {

@@ -173,9 +173,10 @@ bool resume_tile(Tile& t, TileRecord rec) {
 }
 
 // Bytes of a closure table in memory while a round walks it (for the flight budget).
-std::uint64_t closure_bytes(const Tile& t) {
-  return std::uint64_t(t.closure_nodes) * 40 + std::uint64_t(t.candidates) * 16;
-}
+std::uint64_t closure_bytes(const Tile& t) { return std::uint64_t(t.closure_nodes) * 40; }
+
+// The global Kruskal's read buffers together (candidate_runs.h): 12 KiB a tile at 1 315 tiles.
+constexpr std::size_t kKruskalBufferBytes = std::size_t(16) << 20;
 }  // namespace
 
 TiledBc0 tiled_local_bc0(std::span<const Point3> points, const TilingOptions& options) {
@@ -295,6 +296,8 @@ TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options
   };
 
   // 1–2: certified triangulations, local Kruskal candidates and closure tables, tile-parallel.
+  // The candidates go to sorted runs, in a scratch file with a store (candidate_runs.h).
+  std::optional<CandidateRuns> runs(std::in_place, tiles.size(), options.store ? options.store->dir() : std::string());
   std::mutex progress_mutex;
   std::size_t tiles_done = 0, points_done = 0;
   std::atomic<std::size_t> kept_bytes = 0, resumed = 0, recomputed = 0, reloads = 0;
@@ -343,8 +346,10 @@ TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options
       std::vector<TriangleId> mine;
       for (TriangleId u = 0; u < dt.num_triangles(); ++u)
         if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
-      TileClosure closure = closure_of(t.td, spanning_triangles(dt, mine), grid_id[i]);
-      t.candidates = closure.candidates.size();
+      const std::vector<TriangleId> spanning = spanning_triangles(dt, mine);
+      TileClosure closure = closure_of(t.td, spanning, grid_id[i]);
+      t.candidates = spanning.size();
+      runs->add(i, candidates_of(t.td, spanning));
       t.closure_nodes = closure.nodes.size();
       if (options.store) options.store->write(closure);
       else t.closure = std::move(closure);
@@ -375,49 +380,29 @@ TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options
 
   end_phase("triangulations", "kruskal");
   // 3: S by one Kruskal over the union of the candidates (same keys as every tile: λ², then the
-  // vertex triple).
-  // With a store, they are read back from the closure files straight into their place in one
-  // array, a block of tiles at a time. The reading threads keep the freed file buffers in their
-  // heaps (on e2m 196 MB for 48 MB of candidates, all of it free), so the heap goes back to the
-  // system after each block: at 2·10^7 points the phase peaked 0.65 GB above its arrays.
-  std::vector<std::size_t> offset(tiles.size() + 1, 0);
-  for (std::size_t i = 0; i < tiles.size(); ++i) offset[i + 1] = offset[i] + tiles[i].candidates;
-  std::vector<std::pair<double, Triple>> all(offset.back());
-  constexpr std::size_t kReadBlock = 16;
-  for (std::size_t first = 0; first < tiles.size(); first += kReadBlock) {
-    arena.execute([&] {
-      tbb::parallel_for(first, std::min(tiles.size(), first + kReadBlock), [&](std::size_t i) {
-        const std::span<std::pair<double, Triple>> mine(all.data() + offset[i], tiles[i].candidates);
-        if (!options.store) {
-          std::vector<std::pair<double, Triple>>& c = tiles[i].closure.candidates;
-          std::copy(c.begin(), c.end(), mine.begin());
-          std::vector<std::pair<double, Triple>>().swap(c);
-          return;
-        }
-        options.store->read_candidates_or_throw(grid_id[i], mine);
-      });
-    });
-    return_free_heap();
-  }
-  r.candidates = all.size();
-  std::sort(all.begin(), all.end());
-  {  // S, in Kruskal's order, into the front of `all`
-    UnionFind uf(n);
-    for (const auto& [len2, g] : all) {
-      const bool joins = uf.find(g[0]) != uf.find(g[1]) || uf.find(g[0]) != uf.find(g[2]);
-      if (!joins) continue;
-      uf.unite(g[0], g[1]), uf.unite(g[0], g[2]);
-      all[r.spanning++].second = g;
-    }
-  }
-  {  // to the owners' inboxes, each of its exact size (grown by doubling, they took up to twice)
+  // vertex triple), merged from the tiles' sorted runs: in the order of one sort of the union,
+  // without the union in memory (24 bytes a candidate, about 1.3 a point). The sets hold 4 bytes
+  // a point, S 12 bytes a triangle (about 0.7 a point) until it is in the owners' inboxes.
+  r.candidates = runs->size();
+  {
+    std::vector<Triple> spanning;
+    spanning.reserve(std::min<std::size_t>(r.candidates, n));  // |S| < n; only what is used is touched
     std::vector<std::size_t> count(tiles.size(), 0);
-    for (std::size_t k = 0; k < r.spanning; ++k) ++count[tile_of(all[k].second[0])];
+    CompactSets sets(n);
+    runs->merge(kKruskalBufferBytes, [&](const Candidate& c) {
+      const Triple& g = c.second;
+      const std::uint32_t a = sets.find(g[0]);
+      if (a == sets.find(g[1]) && a == sets.find(g[2])) return;
+      sets.unite(g[0], g[1]), sets.unite(g[0], g[2]);
+      spanning.push_back(g);
+      ++count[tile_of(g[0])];
+    });
+    sets = CompactSets{}, runs.reset();
+    r.spanning = spanning.size();
+    // To the owners' inboxes, each of its exact size (grown by doubling, they took up to twice).
     for (std::size_t i = 0; i < tiles.size(); ++i) tiles[i].inbox.reserve(count[i]);
-    for (std::size_t k = 0; k < r.spanning; ++k) tiles[tile_of(all[k].second[0])].inbox.push_back(all[k].second);
+    for (const Triple& g : spanning) tiles[tile_of(g[0])].inbox.push_back(g);
   }
-  std::vector<std::pair<double, Triple>>().swap(all);
-
   end_phase("kruskal", "closure");
   // 4: closure rounds, over each tile's closure table (its triangulation is not needed).
   for (;;) {

@@ -248,7 +248,7 @@ TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   }
   std::sort(files.begin(), files.end());
   ASSERT_EQ(files.size(), 27u);
-  EXPECT_EQ(closure_files, 27u);  // each tile's candidates and closure table beside its triangulation
+  EXPECT_EQ(closure_files, 27u);  // each tile's closure table beside its triangulation
   std::string bytes = slurp(files[3]);
   bytes[bytes.size() - 5] ^= 0x21;
   std::ofstream(files[3], std::ios::binary | std::ios::trunc) << bytes;

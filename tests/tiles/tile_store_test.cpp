@@ -49,7 +49,6 @@ void expect_same(const TileRecord& a, const TileRecord& b) {
 TileClosure sample_closure(std::uint32_t tile) {
   TileClosure c;
   c.tile = tile;
-  for (VertexId k = 0; k < 50; ++k) c.candidates.push_back({0.25 * k, {k, k + 1, k + 2}});
   for (VertexId k = 0; k < 40; ++k) c.nodes.push_back({k, k + 2, k + 5}), c.node_edges.push_back({k, k + 1, k + 2});
   for (VertexId k = 0; k < 42; ++k) c.picks.push_back({k % 40, k % 3 ? kNone : TileClosure::kForeign | (k % 7)});
   for (VertexId k = 0; k < 7; ++k) c.foreign.push_back({k + 100, k + 101, k + 102});
@@ -113,23 +112,10 @@ TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
   store.write(c);
   const TileClosure got = store.read_closure_or_throw(3);
   EXPECT_EQ(got.tile, 3u);
-  EXPECT_EQ(got.candidates, c.candidates);
   EXPECT_EQ(got.nodes, c.nodes);
   EXPECT_EQ(got.node_edges, c.node_edges);
   EXPECT_EQ(got.picks, c.picks);
   EXPECT_EQ(got.foreign, c.foreign);
-  // The candidates alone, into an array of their number (the global Kruskal's); another number
-  // is an error naming the file.
-  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates(c.candidates.size());
-  store.read_candidates_or_throw(3, candidates);
-  EXPECT_EQ(candidates, c.candidates);
-  candidates.pop_back();
-  try {
-    store.read_candidates_or_throw(3, candidates);
-    ADD_FAILURE() << "a wrong number of candidates was read";
-  } catch (const TileStoreError& e) {
-    EXPECT_NE(std::string(e.what()).find(store.closure_path(3) + ": holds other candidates"), std::string::npos);
-  }
   // Its own kind of file: neither kind is read as the other.
   std::filesystem::copy_file(store.closure_path(3), store.path(3));
   EXPECT_NE(store.read(3).problem.find("bad magic"), std::string::npos);
@@ -146,8 +132,6 @@ TEST(TileStore, ClosureRoundTripDamageAndBadIndices) {
   bad[bad.size() / 2] = char(bad[bad.size() / 2] ^ 0x21);
   write_all(path, bad);
   EXPECT_NE(problem().find("corrupted"), std::string::npos);
-  candidates.resize(c.candidates.size());
-  EXPECT_THROW(store.read_candidates_or_throw(3, candidates), TileStoreError);  // checked as a whole
   write_all(path, good.substr(0, good.size() - 2));
   EXPECT_NE(problem().find("truncated"), std::string::npos);
   // Intact files whose indices point outside the table.

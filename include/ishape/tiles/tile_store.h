@@ -26,22 +26,22 @@ struct TileRecord {
   double initial_halo = 0;
 };
 
-// What the global Kruskal and the closure rounds need of a tile, taken from its triangulation
-// once, so that they never rebuild it: its local Kruskal candidates, and the closure's graph over
-// the triangles it owns that may join BC0 (its nodes: the candidates, and every owned triangle
-// that is one of the two smallest-key triangles around one of its edges). Each node lists its
-// three edges, each edge the two smallest-key triangles of its exact star: a node, a triangle
-// another tile owns (`foreign`, sent there when reached), or none. Global ids throughout.
+// What the closure rounds need of a tile, taken from its triangulation once, so that they never
+// rebuild it: the closure's graph over the triangles it owns that may join BC0 (its nodes: its
+// local Kruskal candidates, and every owned triangle that is one of the two smallest-key
+// triangles around one of its edges). Each node lists its three edges, each edge the two
+// smallest-key triangles of its exact star: a node, a triangle another tile owns (`foreign`, sent
+// there when reached), or none. Global ids throughout. (The candidates themselves go to the
+// global Kruskal as a sorted run: tiles/candidate_runs.h.)
 struct TileClosure {
   static constexpr std::uint32_t kForeign = 1u << 31;  // a pick with this bit indexes `foreign`
   std::uint32_t tile = 0;
-  std::vector<std::pair<double, std::array<VertexId, 3>>> candidates;  // (λ², global triple)
   std::vector<std::array<VertexId, 3>> nodes;                          // ascending
   std::vector<std::array<std::uint32_t, 3>> node_edges;                // per node, into `picks`
   std::vector<std::array<std::uint32_t, 2>> picks;                     // per edge: node, kForeign | i, or kNone
   std::vector<std::array<VertexId, 3>> foreign;                        // ascending
   std::size_t bytes() const {
-    return candidates.size() * 16 + nodes.size() * 24 + picks.size() * 8 + foreign.size() * 12;
+    return nodes.size() * 24 + picks.size() * 8 + foreign.size() * 12;
   }
 };
 
@@ -80,9 +80,6 @@ class TileStore {
   // The closure's part, likewise (a pick out of range is damage too).
   void write(const TileClosure& closure) const;
   TileClosure read_closure_or_throw(std::uint32_t tile) const;
-  // Its candidates alone, into `out`, which must have their number (the global Kruskal reads
-  // every tile's into one array: no tables kept beside them).
-  void read_candidates_or_throw(std::uint32_t tile, std::span<std::pair<double, std::array<VertexId, 3>>> out) const;
 
   // A value per cell of the tile's triangulation (the classification's pieces), likewise; reading
   // checks that there are `count` of them.
