@@ -146,7 +146,9 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells_by_walking() {
   return open;
 }
 
-// Every needed vertex's star and the rings of the far edges of the triangles it owns.
+// Every needed vertex's star and the rings of the far edges of the triangles it owns. A far edge
+// with a needed end is not circulated: its ring lies in that end's star, walked anyway (on a
+// tile's first round most far edges join two owned points).
 std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::walk_all() {
   ++pass;
   const Dt::Vertex_handle inf = dt.infinite_vertex();
@@ -175,6 +177,7 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::walk_all() {
       for (int j = 0; j < 4; ++j)
         for (int k = j + 1; k < 4; ++k) {
           if (j == ia || k == ia || c->vertex(j) == inf || c->vertex(k) == inf) continue;
+          if (c->vertex(j)->info().needed || c->vertex(k)->info().needed) continue;
           const VertexId b = c->vertex(j)->info().id, d = c->vertex(k)->info().id;
           if (b < id || d < id) continue;
           far_edges.emplace_back(std::min(b, d), std::max(b, d));
@@ -237,13 +240,19 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
     }
     near_marked = true;
   }
+  // The inserted vertices' stars, walked once: their cells' vertices are the neighbours.
+  std::vector<Dt::Cell_handle> stars;
+  stars.reserve(32 * fresh.size());
   for (Dt::Vertex_handle v : fresh) {
-    adjacent.clear();
-    dt.finite_adjacent_vertices(v, std::back_inserter(adjacent));
-    for (Dt::Vertex_handle w : adjacent) v->info().near_needed = v->info().near_needed || w->info().needed;
+    const std::size_t begin = stars.size();
+    dt.incident_cells(v, std::back_inserter(stars));
+    for (std::size_t k = begin; k < stars.size() && !v->info().near_needed; ++k)
+      for (int m = 0; m < 4; ++m) {
+        const Dt::Vertex_handle w = stars[k]->vertex(m);
+        if (w != v && finite(w) && w->info().needed) v->info().near_needed = true;
+      }
   }
   auto near = [&](Dt::Vertex_handle v) { return finite(v) && v->info().near_needed; };
-  std::vector<Dt::Cell_handle> star;
   auto examine_cell = [&](Dt::Cell_handle c) {
     if (c->info().examined == examine) return;
     c->info().examined = examine;
@@ -258,11 +267,7 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
   };
   for (Dt::Cell_handle c : open)
     if (dt.tds().cells().is_used(c) && !c->info().final) examine_cell(c);
-  for (Dt::Vertex_handle v : fresh) {
-    star.clear();
-    dt.incident_cells(v, std::back_inserter(star));
-    for (Dt::Cell_handle c : star) examine_cell(c);
-  }
+  for (Dt::Cell_handle c : stars) examine_cell(c);
   return listed;
 }
 
