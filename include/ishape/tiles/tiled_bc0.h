@@ -26,7 +26,8 @@ struct TilingOptions {
   // not of those resumed from the store, so that a rate from it is the triangulations' own.
   std::function<void(std::size_t tiles_done, std::size_t tiles, std::size_t points_triangulated)> progress;
   // The tile store (tile_store.h), or none: then every tile stays in memory. With a store, each
-  // tile's triangulation and candidates are written as soon as they are computed, and the
+  // tile's triangulation and closure table are written as soon as they are computed (its
+  // candidates, sorted, to a scratch file in the store's directory), and the
   // triangulation stays in memory only while the kept ones total at most `keep_bytes`; the
   // closure rounds and the final gathering read the others back.
   const TileStore* store = nullptr;
@@ -85,8 +86,9 @@ TileGrid make_tile_grid(const Box3& box, double tile_size);
 // The local BC0 (ALGORITHMS.md §3.2) computed tile by tile, and exactly the one-tile result:
 //  1. each non-empty tile builds its certified Delaunay triangulation (tile_delaunay.h);
 //  2. each runs Kruskal over the triangles it owns: its candidates;
-//  3. one global Kruskal over all candidates gives S (a triangle rejected in its tile has its
-//     vertices joined by smaller triangles there, so also globally);
+//  3. one global Kruskal over all candidates, merged from the tiles' sorted runs, gives S (a
+//     triangle rejected in its tile has its vertices joined by smaller triangles there, so also
+//     globally);
 //  4. closure rounds: each tile closes the triangles it owns (for each edge, its two
 //     smallest-key triangles, from the exact star it holds) and sends the ones owned by other
 //     tiles to them; rounds repeat until no tile sends anything. Every BC0 triangle is closed
