@@ -112,12 +112,7 @@ void sort_cells_canonically(FlatDt3& out) {
       __builtin_prefetch(&out.cell_v[order[r + 16]]);
       __builtin_prefetch(&out.cell_n[order[r + 16]]);
     }
-    std::array<int, 4> idx{0, 1, 2, 3};
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return out.cell_v[c][a] < out.cell_v[c][b]; });
-    int inversions = 0;
-    for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b) inversions += idx[a] > idx[b];
-    if (inversions % 2) std::swap(idx[2], idx[3]);
+    const std::array<int, 4> idx = ascending_even_order(out.cell_v[c]);
     for (int i = 0; i < 4; ++i) {
       cell_v[r][i] = out.cell_v[c][idx[i]];
       cell_n[r][i] = rank[out.cell_n[c][idx[i]]];

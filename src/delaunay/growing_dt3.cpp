@@ -68,12 +68,8 @@ void GrowingDt3::Impl::list(Dt::Cell_handle c, std::vector<OpenCell>& open) {
   // insertion history): the certification's arithmetic then gives the same answers however
   // the tile's points were batched.
   if (!cell.infinite) {
-    std::array<int, 4> at{0, 1, 2, 3};  // CGAL's corners by ascending id
-    std::sort(at.begin(), at.end(), [&](int x, int y) { return c->vertex(x)->info().id < c->vertex(y)->info().id; });
-    int inversions = 0;
-    for (int x = 0; x < 4; ++x)
-      for (int y = x + 1; y < 4; ++y) inversions += at[x] > at[y];
-    if (inversions % 2) std::swap(at[2], at[3]);  // an odd permutation of a positive cell: swap back
+    const std::array<int, 4> at = ascending_even_order(
+        {c->vertex(0)->info().id, c->vertex(1)->info().id, c->vertex(2)->info().id, c->vertex(3)->info().id});
     for (int k = 0; k < 4; ++k) cell.p[k] = to_point(c->vertex(at[k])->point());
   } else {
     const Dt::Cell_handle f = c->neighbor(c->index(inf));

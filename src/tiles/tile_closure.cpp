@@ -12,10 +12,6 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
   TileClosure c;
   c.tile = grid_tile;
   auto owned = [&](TriangleId u) { return td.owned[dt.tri_v[u][0]] != 0; };
-  auto triple = [&](TriangleId u) {
-    const auto& v = dt.tri_v[u];
-    return Triple{td.global[v[0]], td.global[v[1]], td.global[v[2]]};
-  };
   // The two smallest-key triangles around each edge of an owned triangle (the closure's rule,
   // ALGORITHMS.md §3.2), from the exact stars the tile holds there.
   std::vector<std::array<TriangleId, 2>> pick(dt.num_edges(), {kNone, kNone});
@@ -40,14 +36,14 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
   }
   std::vector<std::pair<Triple, TriangleId>> nodes, foreign;
   for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-    if (node[u]) nodes.push_back({triple(u), u});
+    if (node[u]) nodes.push_back({global_triple(td, u), u});
   std::sort(nodes.begin(), nodes.end());
   std::vector<std::uint32_t> ref(dt.num_triangles(), kNone);  // local triangle -> pick value
   for (std::uint32_t i = 0; i < nodes.size(); ++i) ref[nodes[i].second] = i;
   for (const auto& [g, u] : nodes)
     for (EdgeId e : dt.tri_e[u])
       for (TriangleId w : pick[e])
-        if (w != kNone && !owned(w) && ref[w] == kNone) ref[w] = 0, foreign.push_back({triple(w), w});
+        if (w != kNone && !owned(w) && ref[w] == kNone) ref[w] = 0, foreign.push_back({global_triple(td, w), w});
   std::sort(foreign.begin(), foreign.end());
   for (std::uint32_t i = 0; i < foreign.size(); ++i) ref[foreign[i].second] = TileClosure::kForeign | i;
   if (nodes.size() >= TileClosure::kForeign || foreign.size() >= TileClosure::kForeign)

@@ -30,11 +30,10 @@ struct Tile {
   TileDelaunay td;
   bool kept = true;             // td stays in memory between the phases
   std::size_t held = 0;         // td.global.size()
-  std::size_t candidates = 0;   // its local Kruskal candidates
   std::size_t bc0_owned = 0;    // BC0 triangles it owns (closed so far)
-  // Its candidates and closure graph (tile_store.h), in memory without a store; with one, in the
-  // tile's closure file, read for the Kruskal and for each closure round (no triangulation is
-  // rebuilt for them), and dropped after.
+  // Its closure graph (tile_store.h), in memory without a store; with one, in the tile's
+  // closure file, read for each closure round (no triangulation is rebuilt for it), and dropped
+  // after.
   TileClosure closure;
   std::size_t closure_nodes = 0;
   // The closure's state over `closure`: nodes in BC0, edges done, foreign triangles sent. Kept

@@ -348,7 +348,6 @@ TiledBc0 tiled_local_bc0(const PointStream& points, const TilingOptions& options
         if (t.td.owned[dt.tri_v[u][0]]) mine.push_back(u);
       const std::vector<TriangleId> spanning = spanning_triangles(dt, mine);
       TileClosure closure = closure_of(t.td, spanning, grid_id[i]);
-      t.candidates = spanning.size();
       runs->add(i, candidates_of(t.td, spanning));
       t.closure_nodes = closure.nodes.size();
       if (options.store) options.store->write(closure);

@@ -82,6 +82,19 @@ inline TriangleId find_triangle(const FlatDt3& dt, const std::array<VertexId, 3>
 // points are given or all are coplanar.
 FlatDt3 delaunay_3d(std::span<const Point3> points, int threads = 1);
 
+// A cell's corners (0..3) by ascending vertex id, the last two swapped when that is an odd
+// permutation: an order of the vertex set alone that keeps a positive cell positive (how the
+// canonical order stores a cell, and how a tile's certification reads one).
+inline std::array<int, 4> ascending_even_order(const std::array<VertexId, 4>& ids) {
+  std::array<int, 4> at{0, 1, 2, 3};
+  std::sort(at.begin(), at.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+  int inversions = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) inversions += at[a] > at[b];
+  if (inversions % 2) std::swap(at[2], at[3]);
+  return at;
+}
+
 // The same structure from its cells alone (vertex ids into `points`, the infinite vertex
 // points.size(), finite cells positively oriented), as the tiles deliver them: neighbours are
 // found by matching facets. Throws std::logic_error when a facet is not shared by exactly two
