@@ -42,14 +42,20 @@ Point3 to_point(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 struct GrowingDt3::Impl {
   Dt dt;
-  std::vector<std::pair<Dt::Vertex_handle, bool>> needed;  // (vertex, settled: all its needed cells final)
   VertexId least_needed = kNone;  // the smallest id of a needed vertex
   std::uint32_t pass = 0;
-  bool walked = false;                   // open_cells() has walked every needed star once
-  bool near_marked = false;              // the vertices near a needed one are marked
+  bool walked = false;                   // open_cells() was called
   std::vector<Dt::Vertex_handle> fresh;  // inserted since
   std::vector<Dt::Cell_handle> open;     // what the last open_cells() listed
+  Settles settles;                       // during open_cells()
+  struct FarEdge {
+    std::pair<VertexId, VertexId> edge;
+    Dt::Cell_handle cell;
+    int j, k;  // the edge's indices in cell
+  };
   void list(Dt::Cell_handle c, std::vector<OpenCell>& open);
+  void list_rings(std::vector<FarEdge>& far, std::vector<OpenCell>& open);
+  std::vector<OpenCell> scan_all();
   std::vector<OpenCell> walk_all();
   std::vector<OpenCell> since_last();
 };
@@ -80,7 +86,8 @@ void GrowingDt3::Impl::list(Dt::Cell_handle c, std::vector<OpenCell>& open) {
     for (int k = 0; k < 3; ++k) cell.p[k] = to_point(v[k]->point());
     cell.p[3] = cell.p[0];
   }
-  open.push_back(cell);
+  if (settles && settles(cell)) c->info().final = true;
+  else open.push_back(cell);
 }
 
 GrowingDt3::GrowingDt3() : impl_(std::make_unique<Impl>()) {}
@@ -98,10 +105,7 @@ void GrowingDt3::insert(std::span<const Point3> points, std::span<const VertexId
   if (impl_->walked)
     for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
       if (v->info().fresh) v->info().fresh = false, impl_->fresh.push_back(v);
-  if (needed == 0) return;
-  impl_->needed.clear();
-  for (auto v = impl_->dt.finite_vertices_begin(); v != impl_->dt.finite_vertices_end(); ++v)
-    if (v->info().needed) impl_->needed.emplace_back(v, false), impl_->least_needed = std::min(impl_->least_needed, v->info().id);
+  for (std::size_t i = 0; i < needed; ++i) impl_->least_needed = std::min(impl_->least_needed, ids[i]);
 }
 
 int GrowingDt3::dimension() const { return impl_->dt.dimension(); }
@@ -123,9 +127,11 @@ void sort_by_key(std::vector<GrowingDt3::OpenCell>& open) {
 }
 }  // namespace
 
-std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
+std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells(const Settles& settles) {
   require_3d(impl_->dt.dimension());
-  std::vector<OpenCell> open = impl_->walked ? impl_->since_last() : impl_->walk_all();
+  impl_->settles = settles;
+  std::vector<OpenCell> open = impl_->walked ? impl_->since_last() : impl_->scan_all();
+  impl_->settles = nullptr;
   impl_->walked = true;
   impl_->fresh.clear();
   sort_by_key(open);
@@ -136,63 +142,88 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells() {
 
 std::vector<GrowingDt3::OpenCell> GrowingDt3::open_cells_by_walking() {
   require_3d(impl_->dt.dimension());
-  for (auto& [a, settled] : impl_->needed) settled = false;
   std::vector<OpenCell> open = impl_->walk_all();
   sort_by_key(open);
   return open;
 }
 
-// Every needed vertex's star and the rings of the far edges of the triangles it owns. A far edge
-// with a needed end is not circulated: its ring lies in that end's star, walked anyway (on a
-// tile's first round most far edges join two owned points).
-std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::walk_all() {
+namespace {
+// The far edges of cell c at its needed vertex a (index ia): the edges bd of its triangles abd
+// whose ends are finite, not needed and both after a, so that a owns abd and the ring of bd is
+// needed (a far edge with a needed end is left out: its ring lies in that end's star). f(b, d,
+// j, k) for each, with b < d.
+template <class F>
+void far_edges_at(const Dt& dt, Dt::Cell_handle c, int ia, F&& f) {
+  const Dt::Vertex_handle inf = dt.infinite_vertex();
+  const VertexId id = c->vertex(ia)->info().id;
+  for (int j = 0; j < 4; ++j)
+    for (int k = j + 1; k < 4; ++k) {
+      if (j == ia || k == ia || c->vertex(j) == inf || c->vertex(k) == inf) continue;
+      if (c->vertex(j)->info().needed || c->vertex(k)->info().needed) continue;
+      const VertexId b = c->vertex(j)->info().id, d = c->vertex(k)->info().id;
+      if (b < id || d < id) continue;
+      f(std::min(b, d), std::max(b, d), j, k);
+    }
+}
+}  // namespace
+
+// Circulates each far edge once (the list holds an edge once per triangle that names it).
+void GrowingDt3::Impl::list_rings(std::vector<FarEdge>& far, std::vector<OpenCell>& open) {
+  std::sort(far.begin(), far.end(), [](const FarEdge& x, const FarEdge& y) { return x.edge < y.edge; });
+  for (std::size_t r = 0; r < far.size(); ++r) {
+    if (r > 0 && far[r].edge == far[r - 1].edge) continue;
+    auto ring = dt.incident_cells(far[r].cell, far[r].j, far[r].k), done = ring;
+    do list(ring, open);
+    while (++ring != done);
+  }
+}
+
+// The first call: one pass over all cells in memory order instead of a walk of every needed
+// star, which met each cell once per needed vertex. The same pass marks the vertices joined to a
+// needed one for since_last, which asked CGAL for every needed vertex's neighbours (on a tile of
+// 1.8·10^6 points: the first round 19.5 → 18.1 s, most of it listing the cells, which `settles`
+// then cut to 3.8 s; the second 2.5 → 0.2 s).
+std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::scan_all() {
   ++pass;
   const Dt::Vertex_handle inf = dt.infinite_vertex();
   std::vector<OpenCell> open;
-  std::vector<Dt::Cell_handle> star;
-  std::vector<std::pair<VertexId, VertexId>> far_edges;
-  std::vector<std::pair<Dt::Cell_handle, std::pair<int, int>>> far_edge_at;
-  std::vector<std::size_t> order;
-  auto visit = [&](Dt::Cell_handle c, bool& all_final) {
-    if (c->info().final) return;
-    all_final = false;
+  std::vector<FarEdge> far;
+  for (auto it = dt.all_cells_begin(); it != dt.all_cells_end(); ++it) {
+    const Dt::Cell_handle c = it;
+    int needed = 0, at = 0;
+    for (int m = 0; m < 4; ++m)
+      if (c->vertex(m) != inf && c->vertex(m)->info().needed) ++needed, at = m;
+    if (needed == 0) continue;
+    // Joined to a needed vertex: every other vertex of the cell (a needed vertex alone in its
+    // cell is not joined to itself; the flag is read only on vertices that are not needed).
+    for (int m = 0; m < 4; ++m)
+      if (c->vertex(m) != inf && (needed > 1 || m != at)) c->vertex(m)->info().near_needed = true;
     list(c, open);
-  };
-  for (auto& [a, settled] : needed) {
-    if (settled) continue;
-    bool all_final = true;
-    star.clear();
-    dt.incident_cells(a, std::back_inserter(star));
-    const VertexId id = a->info().id;
-    far_edges.clear();
-    far_edge_at.clear();
-    for (Dt::Cell_handle c : star) {
-      visit(c, all_final);
-      // The triangles of this cell at a whose other vertices come after a: a owns them.
-      const int ia = c->index(a);
-      for (int j = 0; j < 4; ++j)
-        for (int k = j + 1; k < 4; ++k) {
-          if (j == ia || k == ia || c->vertex(j) == inf || c->vertex(k) == inf) continue;
-          if (c->vertex(j)->info().needed || c->vertex(k)->info().needed) continue;
-          const VertexId b = c->vertex(j)->info().id, d = c->vertex(k)->info().id;
-          if (b < id || d < id) continue;
-          far_edges.emplace_back(std::min(b, d), std::max(b, d));
-          far_edge_at.push_back({c, {j, k}});
-        }
-    }
-    // Each triangle shows up in both its cells: circulate each far edge once.
-    order.resize(far_edges.size());
-    for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return far_edges[x] < far_edges[y]; });
-    for (std::size_t r = 0; r < order.size(); ++r) {
-      if (r > 0 && far_edges[order[r]] == far_edges[order[r - 1]]) continue;
-      const auto& [c, jk] = far_edge_at[order[r]];
-      auto ring = dt.incident_cells(c, jk.first, jk.second), done = ring;
-      do visit(ring, all_final);
-      while (++ring != done);
-    }
-    settled = all_final;
+    for (int m = 0; m < 4; ++m)
+      if (c->vertex(m) != inf && c->vertex(m)->info().needed)
+        far_edges_at(dt, c, m, [&](VertexId b, VertexId d, int j, int k) { far.push_back({{b, d}, c, j, k}); });
   }
+  list_rings(far, open);
+  return open;
+}
+
+// The reference scan_all and since_last are tested against: every needed vertex's star and the
+// rings of the far edges of the triangles it owns.
+std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::walk_all() {
+  ++pass;
+  std::vector<OpenCell> open;
+  std::vector<Dt::Cell_handle> star;
+  std::vector<FarEdge> far;
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    if (!v->info().needed) continue;
+    star.clear();
+    dt.incident_cells(v, std::back_inserter(star));
+    for (Dt::Cell_handle c : star) {
+      list(c, open);
+      far_edges_at(dt, c, c->index(v), [&](VertexId b, VertexId d, int j, int k) { far.push_back({{b, d}, c, j, k}); });
+    }
+  }
+  list_rings(far, open);
   return open;
 }
 
@@ -225,17 +256,8 @@ std::vector<GrowingDt3::OpenCell> GrowingDt3::Impl::since_last() {
   };
   static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   // New edges join an inserted vertex to its link, and inserted vertices are never needed, so
-  // an old vertex becomes near a needed one only if it was already: mark the needed vertices'
-  // neighbours once, and each inserted vertex from its own neighbours.
-  std::vector<Dt::Vertex_handle> adjacent;
-  if (!near_marked) {
-    for (auto& [a, settled] : needed) {
-      adjacent.clear();
-      dt.finite_adjacent_vertices(a, std::back_inserter(adjacent));
-      for (Dt::Vertex_handle w : adjacent) w->info().near_needed = true;
-    }
-    near_marked = true;
-  }
+  // an old vertex becomes near a needed one only if it was already (scan_all marked those), and
+  // each inserted vertex is marked from its own neighbours.
   // The inserted vertices' stars, walked once: their cells' vertices are the neighbours.
   std::vector<Dt::Cell_handle> stars;
   stars.reserve(32 * fresh.size());

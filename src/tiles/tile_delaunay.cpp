@@ -185,6 +185,17 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
   auto note_missing = [&](VertexId v, const Point3& x) {
     if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v), missing_points.push_back(x);
   };
+  // A finite cell whose sphere's part in the global box lies in the halo box, where every point
+  // is held, is final without a search (and, given to open_cells, is never listed).
+  auto settles_in_halo = [&](const GrowingDt3::OpenCell& cell) {
+    if (cell.infinite) return false;
+    const auto& p = cell.p;
+    const Ball b = circumball(p[0], p[1], p[2], p[3], scale);
+    if (inside_halo(b, global, halo)) return true;
+    if (b.radius <= scale) return false;
+    const auto sure = detail::sure_circumball(p[0], p[1], p[2], p[3]);
+    return inside_halo(Ball{sure.center, sure.radius}, global, halo);
+  };
   // Whether a needed cell is final: no point not held may lie in or on its sphere (finite) or
   // beyond its plane (a hull facet). If one may, fetches such points (none when a pending one
   // violates it) and returns false.
@@ -400,7 +411,7 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
     }
     missing.clear(), missing_points.clear();
     if (!halo.contains(global))
-      for (const GrowingDt3::OpenCell& cell : dt.open_cells())
+      for (const GrowingDt3::OpenCell& cell : dt.open_cells(settles_in_halo))
         if (certify(cell)) dt.mark_final(cell);  // final: no later fetch can remove it
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());

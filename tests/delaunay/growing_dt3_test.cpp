@@ -19,8 +19,10 @@ std::vector<std::array<VertexId, 4>> keys(const std::vector<GrowingDt3::OpenCell
 }
 
 // `together`: the needed points and the first batch go in with one call, as a tile's first round.
+// `settle`: open_cells settles a third of the cells by their key alone, as a tile settles those
+// whose sphere lies in its halo box: they must be final at once and never listed.
 void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t needed, std::size_t batch, unsigned seed,
-                                    bool together = false) {
+                                    bool together = false, bool settle = false) {
   std::mt19937_64 rng(seed);
   std::vector<VertexId> order(points.size());
   for (VertexId i = 0; i < order.size(); ++i) order[i] = i;
@@ -44,8 +46,11 @@ void expect_incremental_equals_walk(std::vector<Point3> points, std::size_t need
     dt.insert(at_ids(std::span(order).subspan(at, n)), std::span(order).subspan(at, n), 0);
     at += n;
     if (dt.dimension() < 3) continue;
-    const auto open = dt.open_cells();
+    auto by_key = [](const GrowingDt3::OpenCell& c) { return (c.key[0] + 3 * c.key[1] + c.key[3]) % 3 == 0; };
+    const auto open = settle ? dt.open_cells(by_key) : dt.open_cells();
     ASSERT_EQ(keys(open), keys(dt.open_cells_by_walking())) << "round " << rounds;
+    if (settle)
+      for (const auto& c : open) ASSERT_FALSE(by_key(c)) << "round " << rounds << ": a settled cell was listed";
     for (const auto& c : open)
       if (coin(rng) == 0) dt.mark_final(c);  // as certified cells are
     ++rounds;
@@ -68,6 +73,8 @@ TEST(GrowingDt3, OpenCellsSinceTheLastCallEqualTheFullWalk) {
   expect_incremental_equals_walk(sphere, 50, 500, 3);
   expect_incremental_equals_walk(cube, 400, 150, 5, /*together=*/true);
   expect_incremental_equals_walk(sphere, 400, 60, 6, /*together=*/true);
+  expect_incremental_equals_walk(cube, 400, 150, 7, /*together=*/true, /*settle=*/true);
+  expect_incremental_equals_walk(sphere, 400, 60, 8, /*together=*/false, /*settle=*/true);
   // A grid: cospherical everywhere.
   std::vector<Point3> grid;
   for (int i = 0; i < 9; ++i)

@@ -1,6 +1,7 @@
 // include/ishape/delaunay/growing_dt3.h
 #pragma once
 #include <array>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -42,10 +43,14 @@ class GrowingDt3 {
   void insert(std::span<const Point3> points, std::span<const VertexId> ids, std::size_t needed);
   int dimension() const;  // -1 when empty, 3 once four points span space
 
-  // The open needed cells, each once, ordered by key. Requires dimension 3. The first call walks
-  // every needed star; later ones look only at what changed: the cells listed last time and the
-  // stars of the vertices inserted since (no needed vertex may be inserted after the first call).
-  std::vector<OpenCell> open_cells();
+  // The open needed cells, each once, ordered by key. Requires dimension 3. The first call scans
+  // every cell; later ones look only at what changed: the cells listed last time and the stars
+  // of the vertices inserted since (no needed vertex may be inserted after the first call). A
+  // cell that `settles` (when given) holds final is marked so at once and not listed: a test of
+  // the cell alone, such as its sphere inside the halo box, then costs no 128 bytes a cell listed
+  // and sorted (most of a large tile's first round).
+  using Settles = std::function<bool(const OpenCell&)>;
+  std::vector<OpenCell> open_cells(const Settles& settles = {});
   // The same set by walking every needed star again: the reference open_cells() is tested against.
   std::vector<OpenCell> open_cells_by_walking();
   void mark_final(const OpenCell& cell);
