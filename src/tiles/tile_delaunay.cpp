@@ -186,7 +186,8 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
     if (mark[v] == kNotHeld) mark[v] = kPending, missing.push_back(v), missing_points.push_back(x);
   };
   // A finite cell whose sphere's part in the global box lies in the halo box, where every point
-  // is held, is final without a search (and, given to open_cells, is never listed).
+  // is held, is final without a search (and, given to open_cells, is never listed). certify
+  // starts with the same test, so it needs no caller to have made it.
   auto settles_in_halo = [&](const GrowingDt3::OpenCell& cell) {
     if (cell.infinite) return false;
     const auto& p = cell.p;
