@@ -16,6 +16,7 @@ target_precompile_headers(ishape_test_support PRIVATE ../src/delaunay/cgal_pch.h
 add_executable(ishape_tests
   core/canonical_points_test.cpp
   core/max_flow_test.cpp
+  core/morton_test.cpp
   core/small_counts_test.cpp
   io/read_points_test.cpp
   delaunay/flat_dt2_test.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ishape/core/max_flow.h"
+#include "ishape/core/morton.h"
 #include "ishape/recon3d/edge_walk.h"
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/label_state3d.h"
@@ -65,6 +66,27 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     return std::max<Capacity>(1, Capacity(std::llround(dt.tri_len2[t] / largest * kScale)));
   };
   std::vector<std::uint32_t> depth, node(nc), hops;
+  // The graph's nodes are numbered in the Morton order of the cells' centroids, not by cell id
+  // (the lexicographic sweep in x), so that a node's neighbours are mostly near it in memory:
+  // the max-flow is bound by memory latency, and on 10^6 elephant samples round 0's solve took
+  // 4.7-4.8 s instead of 7.3 s. The cover does not depend on the order: it is read from the
+  // least minimum cut, which is one set whatever the numbering.
+  std::vector<CellId> layout;  // the finite cells in that order
+  {
+    const MortonFrame frame = morton_frame(dt.points);
+    std::vector<std::pair<std::uint64_t, CellId>> keyed;
+    keyed.reserve(nc);
+    for (CellId c = 0; c < nc; ++c) {
+      if (dt.is_infinite(c)) continue;
+      const auto& v = dt.cell_v[c];
+      const Point3 &a = dt.points[v[0]], &b = dt.points[v[1]], &d = dt.points[v[2]], &e = dt.points[v[3]];
+      const Point3 centroid{(a.x + b.x + d.x + e.x) / 4, (a.y + b.y + d.y + e.y) / 4, (a.z + b.z + d.z + e.z) / 4};
+      keyed.push_back({morton_code(centroid, frame), c});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    layout.reserve(keyed.size());
+    for (const auto& [code, c] : keyed) layout.push_back(c);
+  }
   for (int round = 0; round < max_rounds; ++round) {
     HoleCoverRound info;
     info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
@@ -119,10 +141,11 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     for (;;) {
       if (radius != kNone) ball_around(dt, wall, outside, terms, radius, hops);
       auto in_ball = [&](CellId c) { return radius == kNone || hops[c] != kNone; };
-      // Nodes: the ball's finite cells in id order, then one for the infinite cells.
+      // Nodes: the ball's finite cells in layout order, then one for the infinite cells.
       nodes = 0;
-      for (CellId c = 0; c < nc; ++c)
-        node[c] = outside[c] && !dt.is_infinite(c) && in_ball(c) ? nodes++ : kNone;
+      std::fill(node.begin(), node.end(), kNone);
+      for (CellId c : layout)
+        if (outside[c] && in_ball(c)) node[c] = nodes++;
       const std::uint32_t infinite = nodes;
       for (CellId c = 0; c < nc; ++c)
         if (dt.is_infinite(c)) node[c] = infinite;
