@@ -71,8 +71,9 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
   // the max-flow is bound by memory latency, and on 10^6 elephant samples round 0's solve took
   // 4.7-4.8 s instead of 7.3 s. The cover does not depend on the order: it is read from the
   // least minimum cut, which is one set whatever the numbering.
-  std::vector<CellId> layout;  // the finite cells in that order
-  {
+  std::vector<CellId> layout;  // the finite cells in that order, once a round has terms
+  auto lay_out = [&] {
+    if (!layout.empty()) return;
     const MortonFrame frame = morton_frame(dt.points);
     std::vector<std::pair<std::uint64_t, CellId>> keyed;
     keyed.reserve(nc);
@@ -86,7 +87,7 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     std::sort(keyed.begin(), keyed.end());
     layout.reserve(keyed.size());
     for (const auto& [code, c] : keyed) layout.push_back(c);
-  }
+  };
   for (int round = 0; round < max_rounds; ++round) {
     HoleCoverRound info;
     info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
@@ -129,6 +130,7 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
       result.rounds.push_back(info);
       break;
     }
+    lay_out();
     // Solve on a ball of outside cells around the terms whose rim is tied to the sink (far away
     // is as good as infinity), doubling the radius until the cut keeps clear of the rim; with few
     // terms this is a small graph. Large term sets use every outside cell at once.
