@@ -310,27 +310,38 @@ struct PointIndex::Tree {
 
   // The k nearest among the points within r2 that accept takes (asked only of points that could
   // still enter the k best).
-  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Best& best,
-                        bool (*accept)(void*, VertexId, const Point3&), void* f, const Box3* skip, Page page) const {
+  // What a nearest_accepted query keeps fixed while it descends: one reference for the
+  // recursion instead of nine arguments, some of which went through the stack (session 27: a
+  // sixth of this function's samples were its entry).
+  struct NearQuery {
+    const std::array<double, 3>& c;
+    double c_max, r2;
+    Best& best;
+    bool (*accept)(void*, VertexId, const Point3&);
+    void* f;
+    const Box3* skip;
+  };
+  void nearest_accepted(const NearQuery& q, std::uint32_t at, Page page) const {
     const Node& node = nodes[at];
-    if (skip && skip->contains(node.box)) return;
+    if (q.skip && q.skip->contains(node.box)) return;
     std::shared_ptr<const std::vector<Entry>> entered;  // the page, while the query is in it
     if (!page.data && node.end - node.begin <= kPagePoints) entered = enter_page(node, page);
     if (node.right == 0) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
         const Entry& x = page.data[i - page.begin];
-        const double d = distance2(x.p, c);
-        if (d <= r2 && d <= best.worst() && !(skip && skip->contains(x.p)) && accept(f, x.id, x.p)) best.offer(d, x.id, x.p);
+        const double d = distance2(x.p, q.c);
+        if (d <= q.r2 && d <= q.best.worst() && !(q.skip && q.skip->contains(x.p)) && q.accept(q.f, x.id, x.p))
+          q.best.offer(d, x.id, x.p);
       }
       return;
     }
     const std::uint32_t a = at + 1, b = node.right;
-    const double limit = std::min(r2, best.worst());
-    const double da = lower_bound2(nodes[a], c, c_max, limit), db = lower_bound2(nodes[b], c, c_max, limit);
+    const double limit = std::min(q.r2, q.best.worst());
+    const double da = lower_bound2(nodes[a], q.c, q.c_max, limit), db = lower_bound2(nodes[b], q.c, q.c_max, limit);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip, page);
-    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip, page);
+    if (d_first <= q.r2 && d_first <= q.best.worst()) nearest_accepted(q, first, page);
+    if (d_second <= q.r2 && d_second <= q.best.worst()) nearest_accepted(q, second, page);
   }
   inline std::shared_ptr<const std::vector<Entry>> enter_page(const Node& root, Page& page) const;
 
@@ -514,23 +525,21 @@ struct PointIndex::Forest {
     }
   }
 
-  void nearest_accepted(std::uint32_t at, const std::array<double, 3>& c, double c_max, double r2, Tree::Best& best,
-                        bool (*accept)(void*, VertexId, const Point3&), void* f, const Box3* skip) {
+  void nearest_accepted(const Tree::NearQuery& q, std::uint32_t at) {
     const Group& node = nodes[at];
-    if (skip && skip->contains(node.box)) return;
+    if (q.skip && q.skip->contains(node.box)) return;
     if (node.right == 0) {
       const Tree& t = *trees[node.group];
-      const double limit = std::min(r2, best.worst());
-      if (Tree::lower_bound2(t.nodes[0], c, c_max, limit) <= limit)
-        t.nearest_accepted(0, c, c_max, r2, best, accept, f, skip, {});
+      const double limit = std::min(q.r2, q.best.worst());
+      if (Tree::lower_bound2(t.nodes[0], q.c, q.c_max, limit) <= limit) t.nearest_accepted(q, 0, {});
       return;
     }
     const std::uint32_t a = at + 1, b = node.right;
-    const double da = PointIndex::box_distance2(nodes[a].box, c), db = PointIndex::box_distance2(nodes[b].box, c);
+    const double da = PointIndex::box_distance2(nodes[a].box, q.c), db = PointIndex::box_distance2(nodes[b].box, q.c);
     const std::uint32_t first = da <= db ? a : b, second = da <= db ? b : a;
     const double d_first = std::min(da, db), d_second = std::max(da, db);
-    if (d_first <= r2 && d_first <= best.worst()) nearest_accepted(first, c, c_max, r2, best, accept, f, skip);
-    if (d_second <= r2 && d_second <= best.worst()) nearest_accepted(second, c, c_max, r2, best, accept, f, skip);
+    if (d_first <= q.r2 && d_first <= q.best.worst()) nearest_accepted(q, first);
+    if (d_second <= q.r2 && d_second <= q.best.worst()) nearest_accepted(q, second);
   }
 
   bool search(std::uint32_t at, Search& s, const Box3* skip) {  // true: ended
@@ -583,14 +592,15 @@ std::size_t PointIndex::nearest_accepted_impl(const std::array<double, 3>& c, do
                                                 const Box3* skip) const {
   Tree::Best best{k, 0, ids, d2, points};
   const double c_max = std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])});
+  const Tree::NearQuery q{c, c_max, r2, best, accept, f, skip};
   if (forest_) {
     if (k > 0 && !forest_->nodes.empty() && box_distance2(forest_->nodes[0].box, c) <= r2)
-      forest_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip);
+      forest_->nearest_accepted(q, 0);
     return best.size;
   }
   if (k == 0 || tree_->nodes.empty()) return 0;
   if (Tree::lower_bound2(tree_->nodes[0], c, c_max, r2) <= r2)
-    tree_->nearest_accepted(0, c, c_max, r2, best, accept, f, skip, {tree_->entries.data(), 0});
+    tree_->nearest_accepted(q, 0, {tree_->entries.data(), 0});
   return best.size;
 }
 
