@@ -162,8 +162,9 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
   auto held = [&](VertexId q) { return mark[q] == kHalo || mark[q] == kOwned; };
   for (VertexId v : owned) mark[v] = kOwned;
   Box3 halo;
+  bool halo_grew = false;  // since the last listing of the open cells
   auto widen_halo = [&](double width) {  // every point in the halo box is held
-    h = width;
+    h = width, halo_grew = true;
     halo = tile.grown(h);
     buckets.for_each_in(halo, [&](VertexId v, const Point3& x) {
       if (mark[v] == kNotHeld) mark[v] = kHalo, local.push_back(v), local_points.push_back(x);
@@ -411,9 +412,14 @@ TileDelaunay certified_tile_delaunay(std::size_t point_count, const PointIndex& 
       continue;
     }
     missing.clear(), missing_points.clear();
+    // Settling at the listing pays only when the halo box grew since the last one. Otherwise the
+    // cells listed before failed the test already, and a cell made by inserting a fetched point
+    // has that point, which lies outside the halo box, on its sphere (on a tile of 69 492 owned
+    // points of 2·10^6 at 48 tiles, the later listings settled none of their 468 155 cells).
     if (!halo.contains(global))
-      for (const GrowingDt3::OpenCell& cell : dt.open_cells(settles_in_halo))
+      for (const GrowingDt3::OpenCell& cell : dt.open_cells(halo_grew ? settles_in_halo : GrowingDt3::Settles()))
         if (certify(cell)) dt.mark_final(cell);  // final: no later fetch can remove it
+    halo_grew = false;
     if (missing.empty()) break;
     local.insert(local.end(), missing.begin(), missing.end());
     local_points.insert(local_points.end(), missing_points.begin(), missing_points.end());
