@@ -7,6 +7,27 @@
 
 namespace ishape::tiles_internal {
 
+namespace {
+// Distinct triangles in the order of their vertex triples, which is that of their global triples
+// too (local ids ascend with the global ones): counted by smallest vertex, then each vertex's few
+// ordered by the other two. A comparison sort of the (global triple, triangle) pairs took 2.1 s
+// of closure_of's 5.8 s on a tile of 1.8·10^6 points (session 27).
+void sort_by_triple(const FlatDt3& dt, std::vector<TriangleId>& ids) {
+  std::vector<std::uint32_t> start(std::size_t(dt.num_vertices()) + 1, 0);
+  for (TriangleId u : ids) ++start[dt.tri_v[u][0] + 1];
+  for (VertexId v = 0; v < dt.num_vertices(); ++v) start[v + 1] += start[v];
+  std::vector<TriangleId> sorted(ids.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (TriangleId u : ids) sorted[fill[dt.tri_v[u][0]]++] = u;
+  }
+  for (VertexId v = 0; v < dt.num_vertices(); ++v)
+    std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1],
+              [&](TriangleId a, TriangleId b) { return dt.tri_v[a] < dt.tri_v[b]; });
+  ids.swap(sorted);
+}
+}  // namespace
+
 TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spanning, std::uint32_t grid_tile) {
   const FlatDt3& dt = td.dt;
   TileClosure c;
@@ -34,26 +55,26 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
         if (w != kNone && owned(w)) node[w] = true;
     }
   }
-  std::vector<std::pair<Triple, TriangleId>> nodes, foreign;
+  std::vector<TriangleId> nodes, foreign;  // local triangles, by global triple
   for (TriangleId u = 0; u < dt.num_triangles(); ++u)
-    if (node[u]) nodes.push_back({global_triple(td, u), u});
-  std::sort(nodes.begin(), nodes.end());
+    if (node[u]) nodes.push_back(u);
+  sort_by_triple(dt, nodes);
   std::vector<std::uint32_t> ref(dt.num_triangles(), kNone);  // local triangle -> pick value
-  for (std::uint32_t i = 0; i < nodes.size(); ++i) ref[nodes[i].second] = i;
-  for (const auto& [g, u] : nodes)
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) ref[nodes[i]] = i;
+  for (TriangleId u : nodes)
     for (EdgeId e : dt.tri_e[u])
       for (TriangleId w : pick[e])
-        if (w != kNone && !owned(w) && ref[w] == kNone) ref[w] = 0, foreign.push_back({global_triple(td, w), w});
-  std::sort(foreign.begin(), foreign.end());
-  for (std::uint32_t i = 0; i < foreign.size(); ++i) ref[foreign[i].second] = TileClosure::kForeign | i;
+        if (w != kNone && !owned(w) && ref[w] == kNone) ref[w] = 0, foreign.push_back(w);
+  sort_by_triple(dt, foreign);
+  for (std::uint32_t i = 0; i < foreign.size(); ++i) ref[foreign[i]] = TileClosure::kForeign | i;
   if (nodes.size() >= TileClosure::kForeign || foreign.size() >= TileClosure::kForeign)
     throw std::length_error("tiled BC0: a tile's closure table exceeds 2^31 triangles");
   // The nodes' edges, numbered as they are first met.
   std::vector<std::uint32_t> edge_index(dt.num_edges(), kNone);
   c.nodes.reserve(nodes.size());
   c.node_edges.reserve(nodes.size());
-  for (const auto& [g, u] : nodes) {
-    c.nodes.push_back(g);
+  for (TriangleId u : nodes) {
+    c.nodes.push_back(global_triple(td, u));
     std::array<std::uint32_t, 3> edges;
     for (int k = 0; k < 3; ++k) {
       const EdgeId e = dt.tri_e[u][k];
@@ -66,7 +87,7 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
     c.node_edges.push_back(edges);
   }
   c.foreign.reserve(foreign.size());
-  for (const auto& [g, u] : foreign) c.foreign.push_back(g);
+  for (TriangleId w : foreign) c.foreign.push_back(global_triple(td, w));
   return c;
 }
 
