@@ -43,8 +43,10 @@ struct Tile {
   // Its BC0 triangles (global triples), as the closure finds them: the gathering lists them.
   std::vector<Triple> bc0_triples;
   std::vector<std::uint32_t> work;
-  // The classification's pieces per local cell, between its first two passes (without a store).
+  // The classification's pieces and BC0 facets per local cell, from its first pass to its third
+  // (without a store; with one, in the tile's pieces file).
   std::vector<std::uint32_t> cell_piece;
+  std::vector<std::uint8_t> cell_bc;
   std::vector<Triple> inbox, outbox;
 };
 

@@ -224,23 +224,30 @@ std::string TileStore::path(std::uint32_t tile) const { return tile_file(dir_, t
 std::string TileStore::closure_path(std::uint32_t tile) const { return tile_file(dir_, tile, "isc"); }
 std::string TileStore::pieces_path(std::uint32_t tile) const { return tile_file(dir_, tile, "isp"); }
 
-void TileStore::write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const {
-  PayloadWriter w(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), 0, 0, 0}, pieces.size_bytes());
+void TileStore::write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces,
+                             std::span<const std::uint8_t> bc_facets) const {
+  if (bc_facets.size() != pieces.size()) throw std::logic_error("TileStore::write_pieces: a piece and BC0 facets per cell");
+  PayloadWriter w(pieces_path(tile), kPiecesMagic, tile, run_key_, {pieces.size(), bc_facets.size(), 0, 0},
+                  pieces.size_bytes() + bc_facets.size_bytes());
   w.put(pieces.data(), pieces.size());
+  w.put(bc_facets.data(), bc_facets.size());
   w.commit();
 }
 
-std::vector<std::uint32_t> TileStore::read_pieces_or_throw(std::uint32_t tile, std::size_t count) const {
+TileStore::CellPieces TileStore::read_pieces_or_throw(std::uint32_t tile, std::size_t count) const {
   const std::string file = pieces_path(tile);
   Payload got = read_file(file, kPiecesMagic, tile, run_key_, [](const std::array<std::uint64_t, 4>& c) {
-    return c[1] || c[2] || c[3] ? 0 : c[0] * sizeof(std::uint32_t);
+    return c[1] != c[0] || c[2] || c[3] ? 0 : c[0] * (sizeof(std::uint32_t) + 1);
   });
   if (got.status == Status::missing) throw TileStoreError(file + ": tile file missing (removed during the run?)");
   if (got.status == Status::damaged) throw TileStoreError(got.problem);
   if (got.counts[0] != count) throw TileStoreError(file + ": holds another tile's cells");
-  std::vector<std::uint32_t> pieces(count);
-  Reader{got.bytes.data()}.get(pieces.data(), count);
-  return pieces;
+  CellPieces out;
+  out.pieces.resize(count), out.bc_facets.resize(count);
+  Reader r{got.bytes.data()};
+  r.get(out.pieces.data(), count);
+  r.get(out.bc_facets.data(), count);
+  return out;
 }
 
 // The triangulation's payload: global ids, owned flags, points, cells, rounds, initial halo.

@@ -85,16 +85,44 @@ Quad global_quad(const Tile& t, const Quad& v, VertexId inf, VertexId global_inf
   return g;
 }
 
-// Recomputed in each pass that needs it (three linear passes over the tile) rather than kept
-// between them: kept, it would be 5 bytes per local cell of every tile for the whole step.
+std::vector<std::uint8_t> needed_cells(const Tile& t, const TileCells& cells) {
+  std::vector<std::uint8_t> needed(cells.size());
+  for (CellId c = 0; c < cells.size(); ++c) needed[c] = needed_cell(t, (*cells.cell_v)[c], cells.infinite);
+  return needed;
+}
+
+// The regions of w's needed cells, across the facets w.bc_facets does not mark, and a piece in
+// each (from w.piece).
+void find_regions(const TileCells& cells, const std::vector<std::uint8_t>& needed, TileView& w) {
+  const std::vector<std::array<CellId, 4>>& cell_n = *cells.cell_n;
+  const CellId nc = cells.size();
+  CompactSets sets(nc);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!needed[c]) continue;
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = cell_n[c][i];
+      if (d > c && needed[d] && !(w.bc_facets[c] >> i & 1)) sets.unite(c, d);
+    }
+  }
+  w.region.assign(nc, kNone);
+  w.region_piece.assign(nc, kNone);
+  for (CellId c = 0; c < nc; ++c) {
+    if (!needed[c]) continue;
+    const CellId r = w.region[c] = sets.find(c);
+    if (w.piece[c] != kNone && w.region_piece[r] == kNone) w.region_piece[r] = w.piece[c];
+  }
+}
+
+// Pass 1's view. Its BC0 facets and pieces are kept for pass 3 (5 bytes a cell, in memory or
+// in the tile's pieces file), which finds only the regions again: looking the facets up in BC0
+// again took 2.3 s of pass 3 on a tile of 1.8·10^6 points (session 27).
 TileView view_of(const Tile& t, const TileCells& cells, const PackedTriangles& bc0) {
   const std::vector<Quad>& cell_v = *cells.cell_v;
   const std::vector<std::array<CellId, 4>>& cell_n = *cells.cell_n;
   const CellId nc = cells.size();
   const VertexId inf = cells.infinite;
   TileView w;
-  std::vector<std::uint8_t> needed(nc);
-  for (CellId c = 0; c < nc; ++c) needed[c] = needed_cell(t, cell_v[c], inf);
+  const std::vector<std::uint8_t> needed = needed_cells(t, cells);
   // Each facet of a needed cell looked up once: a needed neighbour of smaller id has its bit.
   w.bc_facets.assign(nc, 0);
   for (CellId c = 0; c < nc; ++c) {
@@ -131,21 +159,19 @@ TileView view_of(const Tile& t, const TileCells& cells, const PackedTriangles& b
   w.piece.assign(nc, kNone);
   for (CellId c = 0; c < nc; ++c)  // the smallest member is the root: met first
     if (owned_cell(t, cell_v[c])) w.piece[c] = sets.find(c) == c ? w.pieces++ : w.piece[sets.find(c)];
-  sets.reset(nc);
-  for (CellId c = 0; c < nc; ++c) {
-    if (!needed[c]) continue;
-    for (int i = 0; i < 4; ++i) {
-      const CellId d = cell_n[c][i];
-      if (d > c && needed[d] && !bc_facet(c, i)) sets.unite(c, d);
-    }
-  }
-  w.region.assign(nc, kNone);
-  w.region_piece.assign(nc, kNone);
-  for (CellId c = 0; c < nc; ++c) {
-    if (!needed[c]) continue;
-    const CellId r = w.region[c] = sets.find(c);
-    if (w.piece[c] != kNone && w.region_piece[r] == kNone) w.region_piece[r] = w.piece[c];
-  }
+  find_regions(cells, needed, w);
+  return w;
+}
+
+// Pass 3's view, from what pass 1 found.
+TileView view_of(const Tile& t, const TileCells& cells, std::vector<std::uint32_t> piece,
+                 std::vector<std::uint8_t> bc_facets) {
+  if (piece.size() != cells.size() || bc_facets.size() != cells.size())
+    throw std::logic_error("tiled classification: a tile's pieces are not those of its cells");
+  TileView w;
+  w.piece = std::move(piece);
+  w.bc_facets = std::move(bc_facets);
+  find_regions(cells, needed_cells(t, cells), w);
   return w;
 }
 
@@ -212,8 +238,9 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   };
 
   // 1: pieces, the facets shared with other tiles' cells, and the questions for their owners.
-  // Each tile's pieces per cell are kept for step 2 (in its pieces file with a store), so that
-  // answering needs only its cells, not its triangulation rebuilt.
+  // Each tile's pieces and BC0 facets per cell are kept for steps 2 and 3 (in its pieces file
+  // with a store), so that answering needs only its cells, not its triangulation rebuilt, and
+  // step 3 does not look the facets up again.
   std::vector<std::uint32_t> pieces(nt);
   std::vector<std::vector<std::pair<Triple, std::uint32_t>>> shared(nt);  // (facet, local piece)
   std::vector<std::vector<std::uint32_t>> infinite(nt);                   // local pieces
@@ -255,8 +282,8 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
         shared[i].push_back({f, w.piece[c]});
       }
     }
-    if (options.store) options.store->write_pieces(grid_id[i], w.piece);
-    else t.cell_piece = std::move(w.piece);
+    if (options.store) options.store->write_pieces(grid_id[i], w.piece, w.bc_facets);
+    else t.cell_piece = std::move(w.piece), t.cell_bc = std::move(w.bc_facets);
     unload(t);
   });
   std::vector<std::uint32_t> base(nt + 1, 0);
@@ -284,8 +311,6 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> answers(nt);  // per owner, in its questions' order
   each_tile("classification, pass 2 of 3", [&](std::size_t i) {
     Tile& t = tiles[i];
-    std::vector<std::uint32_t> piece;
-    piece.swap(t.cell_piece);
     if (to_owner[i].empty()) return;
     std::optional<FlightBudget::Claim> claim;  // returned at the end of the iteration
     // Its cells, ids and pieces: about 6.5 cells a held point, 20 bytes each.
@@ -298,17 +323,15 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
       if (rec.global.size() != t.held) throw TileStoreError(options.store->path(grid_id[i]) + ": holds another tile's points");
       cells = &rec.cells, global = &rec.global;
     }
-    if (options.store) piece = options.store->read_pieces_or_throw(grid_id[i], cells->size());
+    std::vector<std::uint32_t> read_piece;
+    if (options.store) read_piece = options.store->read_pieces_or_throw(grid_id[i], cells->size()).pieces;
+    const std::vector<std::uint32_t>& piece = options.store ? read_piece : t.cell_piece;
     for (const Request& q : to_owner[i]) {
       const std::uint32_t p = piece[find_cell(*cells, *global, q.cell, global_inf)];
       if (p == kNone) throw std::logic_error("tiled classification: a question reached a tile that does not own its cell");
       answers[i].push_back({q.from_cell, piece_outside(i, p)});
     }
   });
-  if (options.store) {
-    std::error_code ec;
-    for (std::uint32_t g : grid_id) std::filesystem::remove(options.store->pieces_path(g), ec);
-  }
   std::vector<std::vector<std::pair<CellId, std::uint8_t>>> told(nt);  // per asking tile
   for (std::size_t i = 0; i < nt; ++i) {
     for (std::size_t k = 0; k < to_owner[i].size(); ++k) told[to_owner[i][k].from_tile].push_back(answers[i][k]);
@@ -343,7 +366,13 @@ void classify_tiles(std::vector<Tile>& tiles, const std::vector<std::uint32_t>& 
     if (budget) claim.emplace(*budget, held_bytes(t.held));
     load(t, grid_id[i], tile_of.grid, options, reloads);
     const FlatDt3& dt = t.td.dt;
-    const TileView w = view_of(t, cells_of(dt), bc0);
+    TileStore::CellPieces found;
+    if (options.store) {
+      found = options.store->read_pieces_or_throw(grid_id[i], dt.num_cells());
+      std::error_code ec;
+      std::filesystem::remove(options.store->pieces_path(grid_id[i]), ec);
+    } else found.pieces.swap(t.cell_piece), found.bc_facets.swap(t.cell_bc);
+    const TileView w = view_of(t, cells_of(dt), std::move(found.pieces), std::move(found.bc_facets));
     std::vector<std::uint8_t> outside(dt.num_cells(), 0);
     for (CellId c = 0; c < dt.num_cells(); ++c)
       if (w.piece[c] != kNone) outside[c] = piece_outside(i, w.piece[c]);

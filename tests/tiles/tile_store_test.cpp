@@ -153,8 +153,12 @@ TEST(TileStore, PiecesRoundTripAndCount) {
   const TileStore store(test::temp_dir("store_pieces"), 42);
   EXPECT_THROW(store.read_pieces_or_throw(4, 3), TileStoreError);  // missing
   const std::vector<std::uint32_t> pieces{7, kNone, 0, 3, kNone};
-  store.write_pieces(4, pieces);
-  EXPECT_EQ(store.read_pieces_or_throw(4, pieces.size()), pieces);
+  const std::vector<std::uint8_t> bc_facets{0, 15, 1, 8, 6};
+  store.write_pieces(4, pieces, bc_facets);
+  const TileStore::CellPieces got = store.read_pieces_or_throw(4, pieces.size());
+  EXPECT_EQ(got.pieces, pieces);
+  EXPECT_EQ(got.bc_facets, bc_facets);
+  EXPECT_THROW(store.write_pieces(5, pieces, std::vector<std::uint8_t>(4, 0)), std::logic_error);
   try {
     store.read_pieces_or_throw(4, 6);
     ADD_FAILURE() << "a pieces file of another tile's cells was read";

@@ -47,7 +47,7 @@ struct TileClosure {
 
 // Per-tile files in a work directory (DESIGN.md §4): `tile_<index>.ist` (the triangulation) and
 // `tile_<index>.isc` (the closure's part), and while the classification runs `tile_<index>.isp`
-// (its cells' pieces), each a 80-byte header (magic "ISHPTILE", "ISHPCLOS" or "ISHPPIEC",
+// (its cells' pieces and BC0 facets), each a 80-byte header (magic "ISHPTILE", "ISHPCLOS" or "ISHPPIEC",
 // format version, tile index, the run's key, four counts, payload and compressed sizes, a
 // checksum of the payload) and the payload compressed with zstd. Files are
 // written to a temporary name and renamed, so a file that exists is complete unless damaged
@@ -81,10 +81,15 @@ class TileStore {
   void write(const TileClosure& closure) const;
   TileClosure read_closure_or_throw(std::uint32_t tile) const;
 
-  // A value per cell of the tile's triangulation (the classification's pieces), likewise; reading
-  // checks that there are `count` of them.
-  void write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces) const;
-  std::vector<std::uint32_t> read_pieces_or_throw(std::uint32_t tile, std::size_t count) const;
+  // Per cell of the tile's triangulation, what the classification's first pass found: its piece
+  // and its BC0 facets (a bit per facet), likewise; reading checks that there are `count` cells.
+  struct CellPieces {
+    std::vector<std::uint32_t> pieces;
+    std::vector<std::uint8_t> bc_facets;
+  };
+  void write_pieces(std::uint32_t tile, std::span<const std::uint32_t> pieces,
+                    std::span<const std::uint8_t> bc_facets) const;
+  CellPieces read_pieces_or_throw(std::uint32_t tile, std::size_t count) const;
 
   // Removes these tiles' files (both kinds), and the directory if it is then empty.
   void remove_files(std::span<const std::uint32_t> tiles) const;
