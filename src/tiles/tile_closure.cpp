@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ishape/core/parallel.h"
 #include "tile_state.h"
 
 namespace ishape::tiles_internal {
@@ -35,26 +36,28 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
   auto owned = [&](TriangleId u) { return td.owned[dt.tri_v[u][0]] != 0; };
   // The two smallest-key triangles around each edge of an owned triangle (the closure's rule,
   // ALGORITHMS.md §3.2), from the exact stars the tile holds there.
+  // The picks in parallel (a tile much larger than the others runs alone at the end of the phase).
   std::vector<std::array<TriangleId, 2>> pick(dt.num_edges(), {kNone, kNone});
-  std::vector<bool> picked(dt.num_edges(), false);
+  std::vector<std::uint8_t> picked(dt.num_edges(), 0);
+  for (TriangleId u = 0; u < dt.num_triangles(); ++u)
+    if (owned(u))
+      for (EdgeId e : dt.tri_e[u]) picked[e] = 1;
+  parallel_for_range(dt.num_edges(), [&](std::size_t e) {
+    if (!picked[e]) return;
+    TriangleId b0 = kNone, b1 = kNone;
+    for (TriangleId w : dt.triangles_around(EdgeId(e))) {
+      if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
+      else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
+    }
+    pick[e] = {b0, b1};
+  });
   std::vector<bool> node(dt.num_triangles(), false);
   for (TriangleId u : spanning) node[u] = true;
-  for (TriangleId u = 0; u < dt.num_triangles(); ++u) {
-    if (!owned(u)) continue;
-    for (EdgeId e : dt.tri_e[u]) {
-      if (picked[e]) continue;
-      picked[e] = true;
-      TriangleId b0 = kNone, b1 = kNone;
-      for (TriangleId w : dt.triangles_around(e)) {
-        if (b0 == kNone || dt.triangle_less(w, b0)) b1 = b0, b0 = w;
-        else if (b1 == kNone || dt.triangle_less(w, b1)) b1 = w;
-      }
-      pick[e] = {b0, b1};
-      // A pick is around one of its own edges, whose star the tile holds when it owns the pick.
-      for (TriangleId w : {b0, b1})
+  // A pick is around one of its own edges, whose star the tile holds when it owns the pick.
+  for (EdgeId e = 0; e < dt.num_edges(); ++e)
+    if (picked[e])
+      for (TriangleId w : pick[e])
         if (w != kNone && owned(w)) node[w] = true;
-    }
-  }
   std::vector<TriangleId> nodes, foreign;  // local triangles, by global triple
   for (TriangleId u = 0; u < dt.num_triangles(); ++u)
     if (node[u]) nodes.push_back(u);

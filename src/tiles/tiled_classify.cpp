@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "ishape/core/parallel.h"
 #include "ishape/core/process_info.h"
 #include "ishape/core/small_counts.h"
 #include "ishape/core/union_find.h"
@@ -123,30 +124,43 @@ TileView view_of(const Tile& t, const TileCells& cells, const PackedTriangles& b
   const VertexId inf = cells.infinite;
   TileView w;
   const std::vector<std::uint8_t> needed = needed_cells(t, cells);
-  // Each facet of a needed cell looked up once: a needed neighbour of smaller id has its bit.
-  w.bc_facets.assign(nc, 0);
-  for (CellId c = 0; c < nc; ++c) {
-    if (!needed[c]) continue;
+  // Each facet of a needed cell looked up once, in parallel (a tile much larger than the others
+  // runs alone at the end of a pass): a cell looks up the facets it shares with no needed cell
+  // of smaller id, then takes the other facets' bits from those neighbours, which looked them up.
+  std::vector<std::uint8_t> looked(nc, 0);
+  parallel_for_range(nc, [&](std::size_t ci) {
+    const CellId c = CellId(ci);
+    if (!needed[c]) return;
+    std::uint8_t bits = 0;
     for (int i = 0; i < 4; ++i) {
       const CellId d = cell_n[c][i];
-      bool in_bc0;
-      if (d < c && needed[d]) {
-        int j = 0;
-        while (cell_n[d][j] != c) ++j;
-        in_bc0 = w.bc_facets[d] >> j & 1;
-      } else {
-        Triple g;
-        int m = 0;
-        for (int k = 0; k < 4; ++k)
-          if (k != i) g[m++] = cell_v[c][k];
-        if (g[0] == inf || g[1] == inf || g[2] == inf) continue;  // BC0 has finite triangles only
-        for (VertexId& x : g) x = t.td.global[x];
-        std::sort(g.begin(), g.end());
-        in_bc0 = bc0.find(g) != kNone;
-      }
-      if (in_bc0) w.bc_facets[c] |= std::uint8_t(1u << i);
+      if (d < c && needed[d]) continue;
+      Triple g;
+      int m = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != i) g[m++] = cell_v[c][k];
+      if (g[0] == inf || g[1] == inf || g[2] == inf) continue;  // BC0 has finite triangles only
+      for (VertexId& x : g) x = t.td.global[x];
+      std::sort(g.begin(), g.end());
+      if (bc0.find(g) != kNone) bits |= std::uint8_t(1u << i);
     }
-  }
+    looked[c] = bits;
+  });
+  w.bc_facets.assign(nc, 0);
+  parallel_for_range(nc, [&](std::size_t ci) {
+    const CellId c = CellId(ci);
+    if (!needed[c]) return;
+    std::uint8_t bits = looked[c];
+    for (int i = 0; i < 4; ++i) {
+      const CellId d = cell_n[c][i];
+      if (!(d < c && needed[d])) continue;
+      int j = 0;
+      while (cell_n[d][j] != c) ++j;
+      if (looked[d] >> j & 1) bits |= std::uint8_t(1u << i);
+    }
+    w.bc_facets[c] = bits;
+  });
+  std::vector<std::uint8_t>().swap(looked);
   auto bc_facet = [&](CellId c, int i) { return bool(w.bc_facets[c] >> i & 1); };
   CompactSets sets(nc);
   for (CellId c = 0; c < nc; ++c) {
