@@ -35,8 +35,8 @@ TileClosure closure_of(const TileDelaunay& td, std::span<const TriangleId> spann
   c.tile = grid_tile;
   auto owned = [&](TriangleId u) { return td.owned[dt.tri_v[u][0]] != 0; };
   // The two smallest-key triangles around each edge of an owned triangle (the closure's rule,
-  // ALGORITHMS.md §3.2), from the exact stars the tile holds there.
-  // The picks in parallel (a tile much larger than the others runs alone at the end of the phase).
+  // ALGORITHMS.md §3.2), from the exact stars the tile holds there; in parallel, as a tile much
+  // larger than the others runs alone at the end of the phase.
   std::vector<std::array<TriangleId, 2>> pick(dt.num_edges(), {kNone, kNone});
   std::vector<std::uint8_t> picked(dt.num_edges(), 0);
   for (TriangleId u = 0; u < dt.num_triangles(); ++u)
