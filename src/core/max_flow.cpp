@@ -24,6 +24,7 @@ MaxFlow::MaxFlow(std::uint32_t nodes)
     : nodes_(nodes), terminal_(nodes, 0), active_head_(kNotQueued), active_tail_(kNotQueued) {}
 
 void MaxFlow::add_terminal(std::uint32_t v, Capacity from_source, Capacity to_sink) {
+  if (v >= nodes_) throw std::out_of_range("MaxFlow: terminal at a node that does not exist");
   if (from_source < 0 || to_sink < 0) throw std::invalid_argument("MaxFlow: negative capacity");
   // What v already has nets in first; then min(source, sink) goes straight through v (a path of
   // two arcs, saturated now) and the rest stays as v's residual terminal capacity.
@@ -34,27 +35,37 @@ void MaxFlow::add_terminal(std::uint32_t v, Capacity from_source, Capacity to_si
 }
 
 void MaxFlow::add_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu) {
+  if (arcs_ready_) throw std::logic_error("MaxFlow::add_edge after set_edges");
+  if (u >= nodes_ || v >= nodes_) throw std::out_of_range("MaxFlow: edge to a node that does not exist");
   if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
   if (u == v) return;  // a loop carries no flow
   edges_.push_back({u, v, uv, vu});
 }
 
-void MaxFlow::build_arcs() {
-  // Counting sort by tail; each edge's two arcs know each other's slot.
-  first_.assign(std::size_t(nodes_) + 1, 0);
-  for (const Edge& e : edges_) ++first_[e.u + 1], ++first_[e.v + 1];
+void MaxFlow::start_arcs() { first_.assign(std::size_t(nodes_) + 1, 0); }
+
+void MaxFlow::size_arcs() {
   for (std::uint32_t v = 0; v < nodes_; ++v) first_[v + 1] += first_[v];
   const std::size_t arcs = first_[nodes_];
   head_.resize(arcs);
   sister_.resize(arcs);
   residual_.resize(arcs);
-  std::vector<std::uint32_t> fill(first_.begin(), first_.end() - 1);
-  for (const Edge& e : edges_) {
-    const std::uint32_t a = fill[e.u]++, b = fill[e.v]++;
-    head_[a] = e.v, head_[b] = e.u;
-    sister_[a] = b, sister_[b] = a;
-    residual_[a] = e.uv, residual_[b] = e.vu;
-  }
+}
+
+void MaxFlow::finish_arcs() {
+  // Placing advanced each row's start to the next row's: shift them back.
+  for (std::uint32_t v = nodes_; v > 0; --v) first_[v] = first_[v - 1];
+  first_[0] = 0;
+  arcs_ready_ = true;
+}
+
+void MaxFlow::build_arcs() {
+  if (arcs_ready_) return;  // set_edges placed them
+  start_arcs();
+  for (const Edge& e : edges_) count_edge(e.u, e.v);
+  size_arcs();
+  for (const Edge& e : edges_) place_edge(e.u, e.v, e.uv, e.vu);
+  finish_arcs();
   std::vector<Edge>().swap(edges_);
 }
 

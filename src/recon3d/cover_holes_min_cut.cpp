@@ -158,11 +158,13 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
           passes.push_back(t);
       }
       MaxFlow graph(nodes + 1);
-      graph.reserve_edges(passes.size());
-      for (TriangleId t : passes) {
-        const auto& c = dt.tri_c[t];
-        graph.add_edge(node[c[0]], node[c[1]], weight(t), weight(t));
-      }
+      graph.set_edges([&](auto add) {
+        for (TriangleId t : passes) {
+          const auto& c = dt.tri_c[t];
+          const Capacity w = weight(t);
+          add(node[c[0]], node[c[1]], w, w);
+        }
+      });
       for (const Term& t : terms) {
         graph.add_terminal(node[t.deep], t.capacity, 0);
         if (t.shallow != kNone) graph.add_terminal(node[t.shallow], 0, t.capacity);

@@ -54,17 +54,28 @@ struct Oracle {
   }
 };
 
-// Builds the same random graph in both; capacities drawn from [0, max_cap].
+// Builds the same random graph in both; capacities drawn from [0, max_cap]. The edges go in by
+// add_edge, or all at once by set_edges.
 void random_case(std::mt19937_64& rng, int n, int edges, int terminals, Capacity max_cap,
-                 MaxFlow& flow, Oracle& oracle) {
+                 MaxFlow& flow, Oracle& oracle, bool at_once = false) {
   std::uniform_int_distribution<int> node(0, n - 1);
   std::uniform_int_distribution<Capacity> cap(0, max_cap);
+  struct Edge {
+    std::uint32_t u, v;
+    Capacity uv, vu;
+  };
+  std::vector<Edge> list;
   for (int k = 0; k < edges; ++k) {
     const int u = node(rng), v = node(rng);
     const Capacity uv = cap(rng), vu = rng() % 3 == 0 ? 0 : cap(rng);
-    flow.add_edge(u, v, uv, vu);
+    if (at_once) list.push_back({std::uint32_t(u), std::uint32_t(v), uv, vu});
+    else flow.add_edge(u, v, uv, vu);
     if (u != v) oracle.cap[u][v] += uv, oracle.cap[v][u] += vu;
   }
+  if (at_once)
+    flow.set_edges([&](auto add) {
+      for (const Edge& e : list) add(e.u, e.v, e.uv, e.vu);
+    });
   for (int k = 0; k < terminals; ++k) {
     const int v = node(rng);
     const Capacity s = rng() % 2 ? cap(rng) : 0, t = rng() % 2 ? cap(rng) : 0;
@@ -83,6 +94,22 @@ TEST(MaxFlow, AgreesWithEdmondsKarpOnRandomGraphs) {
     MaxFlow flow(n);
     Oracle oracle(n);
     random_case(rng, n, edges, terminals, max_cap, flow, oracle);
+    const Capacity expected = oracle.solve();
+    ASSERT_EQ(flow.solve(), expected) << "trial " << trial;
+    ASSERT_EQ(flow.source_side(), oracle.source_side()) << "trial " << trial;
+  }
+}
+
+TEST(MaxFlow, EdgesSetAtOnceAgreeWithEdmondsKarp) {
+  std::mt19937_64 rng(54321);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 2 + int(rng() % 60);
+    const int edges = int(rng() % (4 * n + 1));
+    const int terminals = 1 + int(rng() % (n / 2 + 1));
+    const Capacity max_cap = trial % 3 == 0 ? 1 : trial % 3 == 1 ? 10 : Capacity(1) << 40;
+    MaxFlow flow(n);
+    Oracle oracle(n);
+    random_case(rng, n, edges, terminals, max_cap, flow, oracle, true);
     const Capacity expected = oracle.solve();
     ASSERT_EQ(flow.solve(), expected) << "trial " << trial;
     ASSERT_EQ(flow.source_side(), oracle.source_side()) << "trial " << trial;
@@ -124,8 +151,25 @@ TEST(MaxFlow, RejectsMisuse) {
   EXPECT_THROW(flow.add_edge(0, 1, -1, 0), std::invalid_argument);
   EXPECT_THROW(flow.add_terminal(0, -1, 0), std::invalid_argument);
   EXPECT_THROW(flow.source_side(), std::logic_error);
+  EXPECT_THROW(flow.add_edge(0, 2, 1, 1), std::out_of_range);
+  EXPECT_THROW(flow.add_terminal(2, 1, 0), std::out_of_range);
   flow.solve();
   EXPECT_THROW(flow.solve(), std::logic_error);
+}
+
+
+TEST(MaxFlow, RejectsMixedOrRepeatedEdgeSetting) {
+  MaxFlow once(3);
+  once.set_edges([](auto add) { add(0u, 1u, Capacity(1), Capacity(1)); });
+  EXPECT_THROW(once.add_edge(1, 2, 1, 1), std::logic_error);
+  EXPECT_THROW(once.set_edges([](auto add) { add(1u, 2u, Capacity(1), Capacity(1)); }), std::logic_error);
+  MaxFlow listed(3);
+  listed.add_edge(0, 1, 1, 1);
+  EXPECT_THROW(listed.set_edges([](auto add) { add(1u, 2u, Capacity(1), Capacity(1)); }), std::logic_error);
+  MaxFlow outside(2);
+  EXPECT_THROW(outside.set_edges([](auto add) { add(0u, 2u, Capacity(1), Capacity(1)); }), std::out_of_range);
+  MaxFlow negative(2);
+  EXPECT_THROW(negative.set_edges([](auto add) { add(0u, 1u, Capacity(-1), Capacity(1)); }), std::invalid_argument);
 }
 
 }  // namespace

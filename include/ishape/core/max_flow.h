@@ -1,6 +1,7 @@
 // include/ishape/core/max_flow.h
 #pragma once
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace ishape {
@@ -22,7 +23,20 @@ class MaxFlow {
   void add_terminal(std::uint32_t v, Capacity from_source, Capacity to_sink);
   // u -> v with capacity uv and v -> u with capacity vu.
   void add_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu);
-  void reserve_edges(std::size_t edges) { edges_.reserve(edges); }
+  // Every edge at once, instead of add_edge: `each(add)` must call add(u, v, uv, vu) once per
+  // edge, in the same order each time it is called. It is called twice (to count each node's
+  // arcs, then to place them), so the edges are never held in a list: on 10^6 points that list
+  // was 250 MB of fresh memory beside the arcs. The solver sees the same arcs in the same order
+  // as after the same add_edge calls.
+  template <class EachEdge>
+  void set_edges(EachEdge each) {
+    if (!edges_.empty() || arcs_ready_) throw std::logic_error("MaxFlow::set_edges after add_edge or set_edges");
+    start_arcs();
+    each([this](std::uint32_t u, std::uint32_t v, Capacity, Capacity) { count_edge(u, v); });
+    size_arcs();
+    each([this](std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu) { place_edge(u, v, uv, vu); });
+    finish_arcs();
+  }
 
   // Runs once; returns the maximum flow value.
   Capacity solve();
@@ -35,6 +49,24 @@ class MaxFlow {
     Capacity uv, vu;
   };
   void build_arcs();
+  // Compressed rows in three steps: count each edge's two arcs, size the rows, place the arcs
+  // (each edge's two arcs know each other's slot); finish_arcs turns the rows' fill marks back
+  // into their starts.
+  void start_arcs();
+  void count_edge(std::uint32_t u, std::uint32_t v) {
+    if (u >= nodes_ || v >= nodes_) throw std::out_of_range("MaxFlow: edge to a node that does not exist");
+    if (u != v) ++first_[u + 1], ++first_[v + 1];
+  }
+  void size_arcs();
+  void place_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu) {
+    if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
+    if (u == v) return;  // a loop carries no flow
+    const std::uint32_t a = first_[u]++, b = first_[v]++;
+    head_[a] = v, head_[b] = u;
+    sister_[a] = b, sister_[b] = a;
+    residual_[a] = uv, residual_[b] = vu;
+  }
+  void finish_arcs();
   void grow_and_augment();
   void augment(std::uint32_t bridge);
   void adopt(std::uint32_t orphan);
@@ -46,7 +78,7 @@ class MaxFlow {
   std::uint32_t nodes_;
   std::vector<Edge> edges_;  // as added; turned into arcs by solve
   Capacity flow_ = 0;
-  bool solved_ = false;
+  bool arcs_ready_ = false, solved_ = false;
 
   // Arcs by tail (compressed rows): head, the reverse arc, residual capacity.
   std::vector<std::uint32_t> first_, head_, sister_;
