@@ -46,16 +46,11 @@ class Joiner {
     std::uint32_t count = 0;
     region_ = label_regions(*s.dt, s.outside, label, count);
     parent_.resize(count);
-    members_.resize(count);
     main_.assign(count, 0);
     for (std::uint32_t k = 0; k < count; ++k) parent_[k] = k;
-    for (CellId c = 0; c < dt_.num_cells(); ++c) {
-      if (region_[c] == kNone) continue;
-      members_[region_[c]].push_back(c);
-      if (label && dt_.is_infinite(c)) main_[region_[c]] = 1;
-    }
-    dist_.assign(dt_.num_cells(), INFINITY);
-    from_.assign(dt_.num_cells(), kNone);
+    if (label)
+      for (CellId c = 0; c < dt_.num_cells(); ++c)
+        if (dt_.is_infinite(c) && region_[c] != kNone) main_[region_[c]] = 1;
   }
 
   Connection3d run() {
@@ -63,17 +58,33 @@ class Joiner {
     std::vector<std::uint32_t> order;
     for (std::uint32_t k = 0; k < parent_.size(); ++k)
       if (!main_[k]) order.push_back(k);
+    // Inside: n regions need n - 1 bridges; outside: every cavity needs one.
+    std::size_t needed = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() - 1 : 0);
+    r.pieces_before = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() : 0);
+    // One piece and no cavity, as on most dense inputs: nothing to join, and the regions' members
+    // and the search's arrays (13 bytes a cell) are not needed.
+    if (needed == 0) {
+      r.pieces_after = r.pieces_before;
+      return r;
+    }
+    members_.resize(parent_.size());
+    for (CellId c = 0; c < dt_.num_cells(); ++c)
+      if (region_[c] != kNone) members_[region_[c]].push_back(c);
+    dist_.assign(dt_.num_cells(), INFINITY);
+    from_.assign(dt_.num_cells(), kNone);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
       return members_[a].size() != members_[b].size() ? members_[a].size() < members_[b].size()
                                                        : members_[a][0] < members_[b][0];
     });
-    // Inside: n regions need n - 1 bridges; outside: every cavity needs one.
-    std::size_t needed = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() - 1 : 0);
-    r.pieces_before = label_ ? order.size() : (parent_.size() > 1 ? parent_.size() : 0);
     for (std::uint32_t piece : order) {
       if (needed == 0) break;
       if (find(piece) != piece) continue;  // already part of a bigger region
       if (join(piece, r)) --needed;
+    }
+    // A refused bridge is undone, so without a bridge the regions are as they were.
+    if (r.bridges == 0) {
+      r.pieces_after = r.pieces_before;
+      return r;
     }
     std::uint32_t count = 0;
     const auto region = label_regions(dt_, s_.outside, label_, count);
