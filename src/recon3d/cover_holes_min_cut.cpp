@@ -56,7 +56,7 @@ void ball_around(const FlatDt3& dt, std::span<const std::uint8_t> wall,
 }  // namespace
 
 HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
-                                int max_rounds) {
+                                int max_rounds, std::vector<std::uint8_t>* final_outside) {
   HoleCover3d result;
   const TriangleId nt = dt.num_triangles();
   const CellId nc = dt.num_cells();
@@ -88,10 +88,13 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     layout.reserve(keyed.size());
     for (const auto& [code, c] : keyed) layout.push_back(c);
   };
+  std::vector<std::uint8_t> outside;
+  bool outside_current = false;  // whether `outside` is the flood under the walls as they are now
   for (int round = 0; round < max_rounds; ++round) {
     HoleCoverRound info;
     info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
-    const std::vector<std::uint8_t> outside = flood_outside(dt, wall, &depth);
+    outside = flood_outside(dt, wall, &depth);
+    outside_current = true;
     const std::vector<CellId> inside =
         info.oriented ? orient_deflated_walls(dt, wall, outside) : std::vector<CellId>();
     // Terms: every deflated wall with a deep side; caps for oriented ones.
@@ -197,6 +200,11 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     info.cover = added;
     result.rounds.push_back(info);
     if (added == 0) break;
+    outside_current = false;
+  }
+  if (final_outside) {
+    if (!outside_current) outside = flood_outside(dt, wall);
+    *final_outside = std::move(outside);
   }
   std::sort(result.added.begin(), result.added.end());
   // Holes covered: groups of cover triangles sharing edges.

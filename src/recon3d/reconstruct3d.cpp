@@ -72,10 +72,10 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     return finish();
   }
   timer.start("holes");
-  if (o.holes == HoleCover::min_cut) r.cover = cover_holes_min_cut(dt, wall);
+  if (o.holes == HoleCover::min_cut) r.cover = cover_holes_min_cut(dt, wall, 6, &s.outside);
   if (o.holes == HoleCover::thesis) r.thesis_cover = cover_holes_thesis(dt, wall);
   timer.start("segmentation");
-  s.outside = flood_outside(dt, wall);
+  if (o.holes != HoleCover::min_cut) s.outside = flood_outside(dt, wall);  // the cut's last flood
   if (stop_here(Stage3d::holes) || stop_here(Stage3d::segmentation)) return finish();
   // The stages after the flood, in one of two orders: star repair first, then the thesis'
   // inflating for whatever it left (the default), or inflating first (decisions-3d-surface.md).

@@ -193,11 +193,20 @@ TEST(Recon3dStages, FloodStopsAtWallsAndMinCutClosesOneHullHole) {
   wall[hole] = 0;
   outside = flood_outside(dt, wall, &depth);
   for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(outside[c], 1);
+  const std::vector<std::uint8_t> opened = wall;
   const HoleCover3d cover = cover_holes_min_cut(dt, wall);
   ASSERT_EQ(cover.added.size(), 1u);
   EXPECT_EQ(cover.added[0], hole);
   outside = flood_outside(dt, wall);
   for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(outside[c], dt.is_infinite(c) ? 1 : 0);
+  // The flood it hands back is the one under the final walls: its last round's own (a second
+  // round that adds nothing), or a fresh one when the rounds ran out right after a change.
+  for (int rounds : {1, 2, 6}) {
+    std::vector<std::uint8_t> w = opened, final_outside;
+    cover_holes_min_cut(dt, w, rounds, &final_outside);
+    EXPECT_EQ(w, wall) << rounds << " rounds";
+    EXPECT_EQ(final_outside, flood_outside(dt, w)) << rounds << " rounds";
+  }
 }
 
 TEST(Recon3dStages, TwoSeparatePiecesAreJoined) {

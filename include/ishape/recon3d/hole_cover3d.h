@@ -44,9 +44,11 @@ struct HoleCover3d {
 // sink terms on the shallow side of every deflated wall (round 0: flood depth; later rounds:
 // orientation, depth where unknown, plus cap terms), and the infinite cells tied to the sink. The
 // cut nearest the source (unique, hence deterministic) is the cover; its triangles become walls.
-// Repeats until a round adds nothing or `max_rounds` ran. Updates `wall`.
+// Repeats until a round adds nothing or `max_rounds` ran. Updates `wall`. `final_outside`, when
+// given, receives flood_outside under the final walls: usually the last round's own flood, which
+// then need not be run again.
 HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wall,
-                                int max_rounds = 6);
+                                int max_rounds = 6, std::vector<std::uint8_t>* final_outside = nullptr);
 
 }  // namespace ishape
 
