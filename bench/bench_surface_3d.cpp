@@ -5,12 +5,16 @@
 //   ishape_bench_surface_3d [--data DIR]            comparison table (shared meshes, their 10% and
 //                                                   2% vertex subsets, the knot with 0.5% noise)
 //   ishape_bench_surface_3d --speed N [--repeat R]  N points sampled from the elephant
+//   ishape_bench_surface_3d --corpus DIR            every closed manifold mesh in DIR (.off), its
+//                                                   vertex set through both tools, and a tally
+//                                                   (DIR: e.g. libcgal-demo's data/meshes)
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -20,6 +24,7 @@
 #include "ishape/core/huge_pages.h"
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/io/read_mesh.h"
+#include "ishape/mesh/mesh_topology.h"
 #include "ishape/mesh/surface_quality.h"
 #include "ishape/recon3d/reconstruct3d.h"
 #include "ishape/synth/curves2d.h"
@@ -108,6 +113,73 @@ int compare(const std::string& dir) {
   return 0;
 }
 
+// The tally of one tool over a corpus: how many results meet each bar of issue 4 that applies
+// to any closed mesh (closed manifold, one component, the truth's genus, uninterpolated <= 0.5%,
+// Hausdorff <= 1% of the diagonal).
+struct Tally {
+  std::size_t runs = 0, closed = 0, one_piece = 0, genus = 0, interpolating = 0, near = 0;
+  double seconds = 0;
+  void add(const Row& r, long long truth_genus) {
+    const auto& t = r.q.topology;
+    ++runs;
+    seconds += r.seconds;
+    closed += r.q.closed_manifold();
+    one_piece += r.q.closed_manifold() && t.components == 1;
+    genus += r.q.closed_manifold() && t.genus && *t.genus == truth_genus;
+    interpolating += double(r.q.uninterpolated) <= 0.005 * double(t.vertices_used + r.q.uninterpolated);
+    near += r.q.truth && r.q.truth->hausdorff_relative <= 0.01;
+  }
+  void print(const char* tool) const {
+    std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %zu | %.1f |\n", tool, runs, closed, one_piece, genus,
+                interpolating, near, seconds);
+  }
+};
+
+int corpus(const std::string& dir, std::size_t min_vertices, std::size_t max_vertices) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".off") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error(dir + ": no .off meshes");
+  std::printf("| input | vertices | genus | tool | seconds | closed manifold | boundary edges | uninterpolated | "
+              "components | genus | Hausdorff / diagonal | recall |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  Tally ours, afsr;
+  std::size_t skipped = 0;
+  for (const auto& path : files) {
+    MeshData truth;
+    try {
+      truth = read_mesh_file(path.string(), true);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ishape_bench_surface_3d: %s: %s, skipped\n", path.c_str(), e.what());
+      ++skipped;
+      continue;
+    }
+    const MeshTopology t = mesh_topology(truth);
+    // Only closed manifold truths of one piece, whose genus the result must match.
+    if (!t.closed || !t.manifold || !t.genus || t.components != 1 || truth.vertices.size() < min_vertices ||
+        truth.vertices.size() > max_vertices) {
+      ++skipped;
+      continue;
+    }
+    const PointSet set = canonicalize(truth.vertices, 3);
+    const std::string name = path.stem().string();
+    const std::string head = name + " | " + std::to_string(set.points.size()) + " | " + std::to_string(*t.genus);
+    const Row a = run_ishape(set, &truth), b = run_afsr(set, &truth);
+    print_row(head, "ishape", a, true);
+    print_row(head, "CGAL AFSR", b, true);
+    std::fflush(stdout);
+    ours.add(a, *t.genus);
+    afsr.add(b, *t.genus);
+  }
+  std::printf("\n%zu meshes skipped (open, non-manifold, several pieces, unreadable or outside %zu-%zu vertices)\n\n",
+              skipped, min_vertices, max_vertices);
+  std::printf("| tool | inputs | closed manifold | and one component | and the truth's genus | uninterpolated <= 0.5%% | "
+              "Hausdorff <= 1%% | seconds |\n|---|---|---|---|---|---|---|---|\n");
+  ours.print("ishape");
+  afsr.print("CGAL AFSR");
+  return 0;
+}
+
 int speed(std::size_t n, int repeat) {
   const MeshData mesh = read_mesh_file(ISHAPE_DEFAULT_BENCH_MESH, true);
   std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
@@ -162,14 +234,19 @@ int main(int argc, char** argv) {
   ishape::restart_with_huge_pages(argv);
   CLI::App app{"ishape_bench_surface_3d: the 3D surface vs CGAL Advancing Front, and its speed"};
   std::string dir = ISHAPE_DEFAULT_BENCH_DATA;
-  std::size_t n = 0;
+  std::size_t n = 0, min_vertices = 300, max_vertices = 60000;
   int repeat = 3;
+  std::string corpus_dir;
   app.add_option("--data", dir, "directory with knot.off, elephant.off, fandisk.off, triceratops.off");
+  app.add_option("--corpus", corpus_dir, "instead: every closed manifold .off mesh of one piece in this directory");
+  app.add_option("--min-vertices", min_vertices, "--corpus: skip smaller meshes");
+  app.add_option("--max-vertices", max_vertices, "--corpus: skip larger meshes");
   app.add_option("--speed", n, "time the reconstruction of this many sampled points instead")
       ->check(CLI::Range(1000, 100000000));
   app.add_option("--repeat", repeat, "repetitions for --speed (medians)")->check(CLI::Range(1, 50));
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!corpus_dir.empty()) return corpus(corpus_dir, min_vertices, max_vertices);
     return n ? speed(n, repeat) : compare(dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ishape_bench_surface_3d: %s\n", e.what());
