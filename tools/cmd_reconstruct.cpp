@@ -125,6 +125,8 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
     };
     rep["inside_pieces"] = joined(r.inside_pieces);
     rep["cavities"] = joined(r.cavities);
+    rep["cavities"]["filled"] = r.cavities.filled;  // no bridge joined them
+    rep["cavities"]["filled_cells"] = r.cavities.filled_cells;
     rep["cells_moved_to_expose_points"] = r.exposed;
     rep["tent_vertices_reseated"] = r.reseated;
     rep["fairing"] = o.fairing;

@@ -82,20 +82,22 @@ class Joiner {
       if (join(piece, r)) --needed;
     }
     // A refused bridge is undone, so without a bridge the regions are as they were.
-    if (r.bridges == 0) {
-      r.pieces_after = r.pieces_before;
-      return r;
-    }
-    std::uint32_t count = 0;
-    const auto region = label_regions(dt_, s_.outside, label_, count);
-    std::size_t cavities = 0;
+    std::uint32_t count = std::uint32_t(parent_.size());
+    std::vector<std::uint32_t> region;
+    if (r.bridges > 0) region = label_regions(dt_, s_.outside, label_, count);
+    const std::vector<std::uint32_t>& now = r.bridges > 0 ? region : region_;
     if (label_) {
       std::vector<std::uint8_t> main(count, 0);
       for (CellId c = 0; c < dt_.num_cells(); ++c)
-        if (region[c] != kNone && dt_.is_infinite(c)) main[region[c]] = 1;
-      for (auto m : main) cavities += !m;
+        if (now[c] != kNone && dt_.is_infinite(c)) main[now[c]] = 1;
+      for (auto m : main) r.filled += !m;
+      // A cavity no bridge joined would stay a shell inside the solid, a second component: it is
+      // filled instead, and its points may stay buried (decisions-3d-surface.md).
+      if (r.filled > 0) r.filled_cells = fill_cavities(s_);
+      r.pieces_after = 0;
+      return r;
     }
-    r.pieces_after = label_ ? cavities : (count > 1 ? count : 0);
+    r.pieces_after = count > 1 ? count : 0;
     return r;
   }
 

@@ -231,6 +231,56 @@ TEST(Recon3dStages, TwoSeparatePiecesAreJoined) {
   EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
 }
 
+// A sphere of radius 1 around one of radius 0.5: the shell between them inside, the inner ball
+// outside, a cavity: the outside is two regions.
+LabelState3d hollow_ball(const FlatDt3& dt) {
+  LabelState3d s = all_finite_inside(dt);
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (dt.is_infinite(c)) continue;
+    bool inner = true;
+    for (VertexId v : dt.cell_v[c]) {
+      const Point3& q = dt.points[v];
+      inner = inner && q.x * q.x + q.y * q.y + q.z * q.z < 0.5;
+    }
+    if (inner) s.outside[c] = 1;
+  }
+  return s;
+}
+
+std::vector<Point3> two_spheres() {
+  std::vector<Point3> p = sphere(80, false, 41);
+  for (const Point3& q : sphere(30, false, 43)) p.push_back({q.x * 0.5, q.y * 0.5, q.z * 0.5});
+  return p;
+}
+
+TEST(Recon3dStages, FillingCavitiesLeavesOneOutsideRegion) {
+  const FlatDt3 dt = triangulate(two_spheres());
+  LabelState3d s = hollow_ball(dt);
+  std::uint32_t count = 0;
+  label_regions(dt, s.outside, 1, count);
+  ASSERT_EQ(count, 2u);
+  std::size_t void_cells = 0;
+  for (CellId c = 0; c < dt.num_cells(); ++c) void_cells += s.outside[c] && !dt.is_infinite(c);
+  EXPECT_EQ(fill_cavities(s), void_cells);
+  label_regions(dt, s.outside, 1, count);
+  EXPECT_EQ(count, 1u);
+  for (CellId c = 0; c < dt.num_cells(); ++c) EXPECT_EQ(s.outside[c], dt.is_infinite(c) ? 1 : 0);
+}
+
+TEST(Recon3dStages, JoiningCavitiesLeavesOneOutsideRegion) {
+  // Bridged or, failing that, filled: either way one outside region, and manifold vertices.
+  const FlatDt3 dt = triangulate(two_spheres());
+  LabelState3d s = hollow_ball(dt);
+  const Connection3d r = connect_pieces_3d(s, 1);
+  EXPECT_EQ(r.pieces_before, 1u);
+  EXPECT_EQ(r.bridges + r.filled, 1u) << r.bridges << " " << r.filled;
+  EXPECT_EQ(r.pieces_after, 0u);
+  std::uint32_t count = 0;
+  label_regions(dt, s.outside, 1, count);
+  EXPECT_EQ(count, 1u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+}
+
 TEST(Recon3dStages, BuriedPointUnderOneCellIsExposed) {
   const FlatDt3 dt = triangulate(sphere(30, true, 19));
   LabelState3d s = all_finite_inside(dt);

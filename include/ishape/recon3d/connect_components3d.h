@@ -11,6 +11,7 @@ struct Connection3d {
   std::size_t bridges = 0;       // bridges kept
   std::size_t bridge_cells = 0;  // cells that changed side for them
   std::size_t refused = 0;       // bridges undone because the repair did not keep them
+  std::size_t filled = 0, filled_cells = 0;  // cavities no bridge joined, and their cells, moved inside
 };
 
 // Face-connected regions of the cells whose label (in `labels`) is `outside`: per cell its region (kNone for
@@ -24,7 +25,8 @@ std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std:
 // cells, then smallest cell id); each is bridged to another region of its label by the cheapest
 // chain of finite cells of the other label (Dijkstra across facets from the piece, each cell
 // costing its longest edge, ties by cell id); the chain changes side and the star repair around
-// it restores manifold vertices. A bridge the repair does not keep is undone and its piece left.
+// it restores manifold vertices. A bridge the repair does not keep is undone and its piece left;
+// a cavity left so is filled (its cells move inside), so the outside is one region at the end.
 // Work is local to each piece and its bridge.
 Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside);
 
