@@ -243,7 +243,18 @@ class Joiner {
 }  // namespace
 
 Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside) {
-  return Joiner(s, outside).run();
+  Connection3d total = Joiner(s, outside).run();
+  // A pass can end with more than one region although it made as many bridges as it needed (the
+  // repairs around later bridges can cut an earlier piece off again): more passes while they
+  // make bridges. camel (libcgal-demo): 20 pieces, 19 bridges, 2 left; a second pass joins them.
+  for (int pass = 1; pass < 4 && total.pieces_after > 1 && total.bridges > 0; ++pass) {
+    const Connection3d more = Joiner(s, outside).run();
+    total.bridges += more.bridges, total.bridge_cells += more.bridge_cells, total.refused += more.refused;
+    total.filled += more.filled, total.filled_cells += more.filled_cells;
+    total.pieces_after = more.pieces_after;
+    if (more.bridges == 0) break;
+  }
+  return total;
 }
 
 }  // namespace ishape

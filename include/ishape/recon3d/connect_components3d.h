@@ -27,7 +27,9 @@ std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std:
 // costing its longest edge, ties by cell id); the chain changes side and the star repair around
 // it restores manifold vertices. A bridge the repair does not keep is undone and its piece left;
 // a cavity left so is filled (its cells move inside), so the outside is one region at the end.
-// Work is local to each piece and its bridge.
+// Passes repeat (at most 4) while pieces are left and the last pass made a bridge; the counts are
+// summed over the passes (pieces_before is the first pass's, pieces_after the last's). Work is
+// local to each piece and its bridge.
 Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside);
 
 }  // namespace ishape
