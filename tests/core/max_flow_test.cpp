@@ -84,37 +84,27 @@ void random_case(std::mt19937_64& rng, int n, int edges, int terminals, Capacity
   }
 }
 
-TEST(MaxFlow, AgreesWithEdmondsKarpOnRandomGraphs) {
-  std::mt19937_64 rng(12345);
-  for (int trial = 0; trial < 600; ++trial) {
+// `trials` random graphs, their edges added one by one or set at once: flow value and source
+// side as the oracle's.
+void agree_on_random_graphs(std::uint64_t seed, int trials, bool at_once) {
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < trials; ++trial) {
     const int n = 2 + int(rng() % 60);
     const int edges = int(rng() % (4 * n + 1));
     const int terminals = 1 + int(rng() % (n / 2 + 1));
     const Capacity max_cap = trial % 3 == 0 ? 1 : trial % 3 == 1 ? 10 : Capacity(1) << 40;
     MaxFlow flow(n);
     Oracle oracle(n);
-    random_case(rng, n, edges, terminals, max_cap, flow, oracle);
+    random_case(rng, n, edges, terminals, max_cap, flow, oracle, at_once);
     const Capacity expected = oracle.solve();
     ASSERT_EQ(flow.solve(), expected) << "trial " << trial;
     ASSERT_EQ(flow.source_side(), oracle.source_side()) << "trial " << trial;
   }
 }
 
-TEST(MaxFlow, EdgesSetAtOnceAgreeWithEdmondsKarp) {
-  std::mt19937_64 rng(54321);
-  for (int trial = 0; trial < 300; ++trial) {
-    const int n = 2 + int(rng() % 60);
-    const int edges = int(rng() % (4 * n + 1));
-    const int terminals = 1 + int(rng() % (n / 2 + 1));
-    const Capacity max_cap = trial % 3 == 0 ? 1 : trial % 3 == 1 ? 10 : Capacity(1) << 40;
-    MaxFlow flow(n);
-    Oracle oracle(n);
-    random_case(rng, n, edges, terminals, max_cap, flow, oracle, true);
-    const Capacity expected = oracle.solve();
-    ASSERT_EQ(flow.solve(), expected) << "trial " << trial;
-    ASSERT_EQ(flow.source_side(), oracle.source_side()) << "trial " << trial;
-  }
-}
+TEST(MaxFlow, AgreesWithEdmondsKarpOnRandomGraphs) { agree_on_random_graphs(12345, 600, false); }
+
+TEST(MaxFlow, EdgesSetAtOnceAgreeWithEdmondsKarp) { agree_on_random_graphs(54321, 300, true); }
 
 TEST(MaxFlow, GridWithTermsOnBothSides) {
   // A 12x12 grid: the left column fed by the source, the right column drained, unit-capacity
