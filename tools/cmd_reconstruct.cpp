@@ -124,6 +124,8 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                             {"refused", c.refused}};
     };
     rep["inside_pieces"] = joined(r.inside_pieces);
+    rep["inside_pieces"]["dropped"] = r.inside_pieces.dropped;  // no bridge joined them
+    rep["inside_pieces"]["dropped_cells"] = r.inside_pieces.dropped_cells;
     rep["cavities"] = joined(r.cavities);
     rep["cavities"]["filled"] = r.cavities.filled;  // no bridge joined them
     rep["cavities"]["filled_cells"] = r.cavities.filled_cells;

@@ -242,6 +242,23 @@ class Joiner {
 };
 }  // namespace
 
+std::size_t keep_largest_inside_piece(LabelState3d& s) {
+  const FlatDt3& dt = *s.dt;
+  std::uint32_t count = 0;
+  const auto region = label_regions(dt, s.outside, 0, count);
+  if (count < 2) return 0;
+  std::vector<std::size_t> size(count, 0);
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    if (region[c] != kNone) ++size[region[c]];
+  std::uint32_t largest = 0;  // regions are numbered by their first cell: ties keep the earlier
+  for (std::uint32_t k = 1; k < count; ++k)
+    if (size[k] > size[largest]) largest = k;
+  std::size_t moved = 0;
+  for (CellId c = 0; c < dt.num_cells(); ++c)
+    if (region[c] != kNone && region[c] != largest) s.outside[c] = 1, ++moved;
+  return moved;
+}
+
 Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside) {
   Connection3d total = Joiner(s, outside).run();
   // A pass can end with more than one region although it made as many bridges as it needed (the

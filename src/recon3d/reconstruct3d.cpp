@@ -101,7 +101,24 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
       out.cavities = connect_pieces_3d(st, 1);
     }
     // Points on no surface triangle, and tents: whether or not the pieces were joined.
+    std::vector<std::uint8_t> joined;  // the labels before exposing, when pieces are left
+    if (o.connect && out.inside_pieces.pieces_after > 1) joined = st.outside;
     out.exposed = expose_buried_vertices(st);
+    if (!joined.empty()) {
+      // Pieces no bridge joined (a few points each, where it happens): without them, exposing
+      // may bring their points onto the main surface. One piece is kept when that leaves no
+      // more points off the surface.
+      LabelState3d alone{st.dt, std::move(joined)};
+      const std::size_t dropped_cells = keep_largest_inside_piece(alone);
+      const std::size_t exposed = expose_buried_vertices(alone);
+      if (vertices_off_surface(alone).size() <= vertices_off_surface(st).size()) {
+        out.inside_pieces.dropped = out.inside_pieces.pieces_after - 1;
+        out.inside_pieces.dropped_cells = dropped_cells;
+        out.inside_pieces.pieces_after = 0;
+        out.exposed = exposed;
+        st = std::move(alone);
+      }
+    }
     out.reseated = reseat_tent_vertices(st);
     if (stop_here(Stage3d::connecting) || o.fairing == Fairing::off) return true;
     timer.start("fairing");

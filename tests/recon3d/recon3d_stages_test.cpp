@@ -281,6 +281,29 @@ TEST(Recon3dStages, JoiningCavitiesLeavesOneOutsideRegion) {
   EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
 }
 
+TEST(Recon3dStages, KeepingTheLargestPieceDropsTheOthers) {
+  // Two balls, the left one of more points: only its cells stay inside.
+  std::vector<Point3> p = sphere(60, false, 13);
+  for (Point3 q : sphere(30, false, 17)) p.push_back({q.x + 3, q.y, q.z});
+  const FlatDt3 dt = triangulate(p);
+  LabelState3d s{&dt, std::vector<std::uint8_t>(dt.num_cells(), 1)};
+  std::size_t right_cells = 0;
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (dt.is_infinite(c)) continue;
+    int left = 0;
+    for (VertexId v : dt.cell_v[c]) left += dt.points[v].x < 1.5;
+    if (left == 0 || left == 4) s.outside[c] = 0, right_cells += left == 0;
+  }
+  const std::vector<std::uint8_t> before = s.outside;
+  EXPECT_EQ(keep_largest_inside_piece(s), right_cells);
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    bool right = !dt.is_infinite(c);
+    for (VertexId v : dt.cell_v[c]) right = right && v < dt.num_vertices() && dt.points[v].x > 1.5;
+    EXPECT_EQ(s.outside[c], right ? 1 : before[c]) << c;
+  }
+  EXPECT_EQ(keep_largest_inside_piece(s), 0u);  // one piece: nothing to drop
+}
+
 TEST(Recon3dStages, BuriedPointUnderOneCellIsExposed) {
   const FlatDt3 dt = triangulate(sphere(30, true, 19));
   LabelState3d s = all_finite_inside(dt);

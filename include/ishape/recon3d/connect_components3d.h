@@ -12,6 +12,7 @@ struct Connection3d {
   std::size_t bridge_cells = 0;  // cells that changed side for them
   std::size_t refused = 0;       // bridges undone because the repair did not keep them
   std::size_t filled = 0, filled_cells = 0;  // cavities no bridge joined, and their cells, moved inside
+  std::size_t dropped = 0, dropped_cells = 0;  // pieces no bridge joined, and their cells, moved outside
 };
 
 // Face-connected regions of the cells whose label (in `labels`) is `outside`: per cell its region (kNone for
@@ -31,5 +32,10 @@ std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std:
 // summed over the passes (pieces_before is the first pass's, pieces_after the last's). Work is
 // local to each piece and its bridge.
 Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside);
+
+// Every face-connected inside region but the largest (most cells; ties: the one with the smaller
+// first cell) moves outside. Returns how many cells moved. For the pieces no bridge joined: the
+// reconstruction keeps the result only when exposing then leaves no more points off the surface.
+std::size_t keep_largest_inside_piece(LabelState3d& s);
 
 }  // namespace ishape
