@@ -137,7 +137,13 @@ DelaunayRun delaunay_run(const PointStream& points, const CommonOptions& common,
                    double(current_rss_bytes()) / 1e6);
     };
   timer.start("tiles");
-  const TileGrid grid = make_tile_grid(bounding_box(points), tile_size);
+  const TileGrid grid = [&] {
+    try {
+      return make_tile_grid(bounding_box(points), tile_size);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(input + ": --tile-size is too small: " + e.what());
+    }
+  }();
   if (kind == Bc0Kind::greedy && grid.size() > 1)
     throw UsageError("--bc0 greedy is the one-tile reference (its closure cascades do not tile, "
                      "ALGORITHMS.md §3.2); with --tile-size " + std::to_string(tile_size) +

@@ -7,9 +7,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <mutex>
 #include <optional>
@@ -57,9 +59,17 @@ TileGrid make_tile_grid(const Box3& box, double tile_size) {
   double extent = 0;
   for (int k = 0; k < 3; ++k) extent = std::max(extent, box.hi[k] - box.lo[k]);
   g.side = tile_size > 0 && tile_size < extent ? tile_size : std::max(extent, 1e-300);
-  for (int k = 0; k < 3; ++k)
-    g.dims[k] = std::max(1, int(std::ceil((box.hi[k] - box.lo[k]) / g.side)));
-  if (g.size() > (1u << 24)) throw std::invalid_argument("tile size too small: more than 2^24 tiles");
+  // Counted in doubles first: a tiny side would overflow the integer dimensions.
+  double tiles = 1;
+  std::array<double, 3> dims{};
+  for (int k = 0; k < 3; ++k) tiles *= dims[k] = std::max(1.0, std::ceil((box.hi[k] - box.lo[k]) / g.side));
+  if (!(tiles <= double(1u << 24))) {
+    char what[160];
+    std::snprintf(what, sizeof what, "a tile side of %.6g makes %.3g tiles of the points' box %.6g x %.6g x %.6g (at most 2^24)",
+                  g.side, tiles, box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]);
+    throw std::invalid_argument(what);
+  }
+  for (int k = 0; k < 3; ++k) g.dims[k] = int(dims[k]);
   return g;
 }
 

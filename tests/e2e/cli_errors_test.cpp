@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -210,6 +211,15 @@ TEST(CliErrors, OutputsAreIdenticalForAnyInputOrderAndThreadCount) {
   EXPECT_EQ(greedy.code, 2);
   EXPECT_NE(greedy.err.find("one-tile reference"), std::string::npos) << greedy.err;
   EXPECT_EQ(run("bc0 " + fb + " -o " + tb + " -q --bc0 greedy --tile-size 100").code, 0);  // one tile
+  // A tile side that would make too many tiles (and overflow their counts): a usage error that
+  // names the file, the count and the box, and no output.
+  const std::string none = dir() + "/too_many_tiles.ply";
+  const Result tiny = run("bc0 " + fb + " -o " + none + " -q --tile-size 1e-12");
+  EXPECT_EQ(tiny.code, 2);
+  EXPECT_NE(tiny.err.find(fb + ": --tile-size is too small"), std::string::npos) << tiny.err;
+  EXPECT_NE(tiny.err.find("tiles of the points' box"), std::string::npos) << tiny.err;
+  EXPECT_EQ(std::count(tiny.err.begin(), tiny.err.end(), '\n'), 1) << tiny.err;
+  EXPECT_FALSE(std::filesystem::exists(none));
   // 2D: a shuffled copy of a curve sample gives the same polygon file.
   std::string c2, d2;
   std::vector<std::string> lines2;
