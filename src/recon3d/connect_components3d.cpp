@@ -90,11 +90,7 @@ class Joiner {
       std::vector<std::uint8_t> main(count, 0);
       for (CellId c = 0; c < dt_.num_cells(); ++c)
         if (now[c] != kNone && dt_.is_infinite(c)) main[now[c]] = 1;
-      for (auto m : main) r.filled += !m;
-      // A cavity no bridge joined would stay a shell inside the solid, a second component: it is
-      // filled instead, and its points may stay buried (decisions-3d-surface.md).
-      if (r.filled > 0) r.filled_cells = fill_cavities(s_);
-      r.pieces_after = 0;
+      for (auto m : main) r.pieces_after += !m;
       return r;
     }
     r.pieces_after = count > 1 ? count : 0;
@@ -264,7 +260,7 @@ Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside) {
   // A pass can end with more than one region although it made as many bridges as it needed (the
   // repairs around later bridges can cut an earlier piece off again): more passes while they
   // make bridges. camel (libcgal-demo): 20 pieces, 19 bridges, 2 left; a second pass joins them.
-  for (int pass = 1; pass < 4 && total.pieces_after > 1 && total.bridges > 0; ++pass) {
+  for (int pass = 1; pass < 4 && total.pieces_after > 0 && total.bridges > 0; ++pass) {
     const Connection3d more = Joiner(s, outside).run();
     total.bridges += more.bridges, total.bridge_cells += more.bridge_cells, total.refused += more.refused;
     total.filled += more.filled, total.filled_cells += more.filled_cells;

@@ -1,5 +1,7 @@
 #include "ishape/recon3d/reconstruct3d.h"
 
+#include <utility>
+
 #include "ishape/bc/greedy_bc0.h"
 #include "ishape/bc/local_bc0.h"
 #include "ishape/bc/spanning_triangles.h"
@@ -101,24 +103,32 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
       out.cavities = connect_pieces_3d(st, 1);
     }
     // Points on no surface triangle, and tents: whether or not the pieces were joined.
-    std::vector<std::uint8_t> joined;  // the labels before exposing, when pieces are left
-    if (o.connect && out.inside_pieces.pieces_after > 1) joined = st.outside;
+    auto& pieces = out.inside_pieces;
+    auto& cavities = out.cavities;
+    const bool left = o.connect && (cavities.pieces_after > 0 || pieces.pieces_after > 1);
+    std::vector<std::uint8_t> unexposed;  // the labels before exposing, when joining left some
+    if (left) unexposed = st.outside;
     out.exposed = expose_buried_vertices(st);
-    if (!joined.empty()) {
-      // Pieces no bridge joined (a few points each, where it happens): without them, exposing
-      // may bring their points onto the main surface. One piece is kept when that leaves no
-      // more points off the surface.
-      LabelState3d alone{st.dt, std::move(joined)};
-      const std::size_t dropped_cells = keep_largest_inside_piece(alone);
-      const std::size_t exposed = expose_buried_vertices(alone);
-      if (vertices_off_surface(alone).size() <= vertices_off_surface(st).size()) {
-        out.inside_pieces.dropped = out.inside_pieces.pieces_after - 1;
-        out.inside_pieces.dropped_cells = dropped_cells;
-        out.inside_pieces.pieces_after = 0;
-        out.exposed = exposed;
-        st = std::move(alone);
-      }
-    }
+    // What joining left is a closed shell inside the solid (a cavity) or a small closed piece,
+    // each a component of its own. Removing it (filling the cavity, dropping the piece) buries
+    // its points, and exposing may bring them onto the main surface; kept when that leaves no
+    // more points off the surface. Returns the cells moved when kept, else 0.
+    auto without = [&](std::size_t (*remove)(LabelState3d&)) -> std::size_t {
+      LabelState3d alt{st.dt, unexposed};
+      const std::size_t moved = remove(alt);
+      if (moved == 0) return 0;
+      std::vector<std::uint8_t> removed = alt.outside;
+      const std::size_t exposed = expose_buried_vertices(alt);
+      if (vertices_off_surface(alt).size() > vertices_off_surface(st).size()) return 0;
+      unexposed = std::move(removed);
+      st = std::move(alt);
+      out.exposed = exposed;
+      return moved;
+    };
+    if (left && cavities.pieces_after > 0 && (cavities.filled_cells = without(fill_cavities)) > 0)
+      cavities.filled = std::exchange(cavities.pieces_after, 0);
+    if (left && pieces.pieces_after > 1 && (pieces.dropped_cells = without(keep_largest_inside_piece)) > 0)
+      pieces.dropped = std::exchange(pieces.pieces_after, 0) - 1;
     out.reseated = reseat_tent_vertices(st);
     if (stop_here(Stage3d::connecting) || o.fairing == Fairing::off) return true;
     timer.start("fairing");

@@ -268,12 +268,12 @@ TEST(Recon3dStages, FillingCavitiesLeavesOneOutsideRegion) {
 }
 
 TEST(Recon3dStages, JoiningCavitiesLeavesOneOutsideRegion) {
-  // Bridged or, failing that, filled: either way one outside region, and manifold vertices.
+  // The cavity is bridged to the outside: one outside region, and manifold vertices.
   const FlatDt3 dt = triangulate(two_spheres());
   LabelState3d s = hollow_ball(dt);
   const Connection3d r = connect_pieces_3d(s, 1);
   EXPECT_EQ(r.pieces_before, 1u);
-  EXPECT_EQ(r.bridges + r.filled, 1u) << r.bridges << " " << r.filled;
+  EXPECT_EQ(r.bridges, 1u);
   EXPECT_EQ(r.pieces_after, 0u);
   std::uint32_t count = 0;
   label_regions(dt, s.outside, 1, count);
