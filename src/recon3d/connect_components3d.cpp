@@ -263,7 +263,6 @@ Connection3d connect_pieces_3d(LabelState3d& s, std::uint8_t outside) {
   for (int pass = 1; pass < 4 && total.pieces_after > 0 && total.bridges > 0; ++pass) {
     const Connection3d more = Joiner(s, outside).run();
     total.bridges += more.bridges, total.bridge_cells += more.bridge_cells, total.refused += more.refused;
-    total.filled += more.filled, total.filled_cells += more.filled_cells;
     total.pieces_after = more.pieces_after;
     if (more.bridges == 0) break;
   }
