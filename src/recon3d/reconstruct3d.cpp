@@ -42,7 +42,8 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
     // The output must never have a non-manifold vertex: should a last stage have left one (none
     // does on any input measured), repair once more.
     r.non_manifold_vertices = non_manifold_vertices(s).size();
-    if (r.non_manifold_vertices > 0 && o.stop_after >= Stage3d::sculpturing) {
+    const bool repair = r.non_manifold_vertices > 0 && o.stop_after >= Stage3d::sculpturing;
+    if (repair) {
       r.final_repair = repair_stars_3d(s);
       r.non_manifold_vertices = non_manifold_vertices(s).size();
     }
@@ -53,7 +54,9 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
       for (CellId c : dt.cells_around(v)) inside = inside && !s.outside[c];
       r.dominantly_interior += inside;
     }
-    r.mean_curvature = surface_mean_curvature(s);
+    // Fairing, when it was the last stage, measured these very labels already.
+    const bool faired_last = o.stop_after == Stage3d::fairing && o.fairing != Fairing::off && !repair;
+    r.mean_curvature = faired_last ? r.fairing.mean_curvature_after : surface_mean_curvature(s);
     timer.stop();
     return r;
   };

@@ -15,6 +15,7 @@
 #include "ishape/recon3d/hole_cover3d.h"
 #include "ishape/recon3d/inflate3d.h"
 #include "ishape/recon3d/label_state3d.h"
+#include "ishape/recon3d/geometry3d.h"
 #include "ishape/recon3d/reconstruct3d.h"
 #include "ishape/recon3d/star_repair3d.h"
 #include "ishape/synth/curves2d.h"
@@ -388,6 +389,22 @@ TEST(Recon3dStages, FairingLowersMeanCurvatureAndKeepsAManifold) {
   EXPECT_LT(faired.fairing.mean_curvature_after, faired.fairing.mean_curvature_before);
   EXPECT_DOUBLE_EQ(faired.fairing.mean_curvature_before, plain.mean_curvature);
   EXPECT_DOUBLE_EQ(faired.fairing.mean_curvature_after, faired.mean_curvature);
+  // The reported Σ H_e (taken from the fairing when it ran last) against the output faces' own:
+  // each edge with its two faces' third vertices, summed here in another order.
+  for (const Reconstruction3d* rec : {&plain, &strong, &faired}) {
+    std::map<std::pair<VertexId, VertexId>, std::vector<VertexId>> apexes;
+    for (const auto& f : rec->faces)
+      for (int k = 0; k < 3; ++k) {
+        const VertexId a = f[k], b = f[(k + 1) % 3];
+        apexes[{std::min(a, b), std::max(a, b)}].push_back(f[(k + 2) % 3]);
+      }
+    double sum = 0;
+    for (const auto& [e, w] : apexes) {
+      ASSERT_EQ(w.size(), 2u);
+      sum += geom::edge_mean_curvature(dt.points[e.first], dt.points[e.second], dt.points[w[0]], dt.points[w[1]]);
+    }
+    EXPECT_NEAR(rec->mean_curvature, sum, 1e-9 * sum);
+  }
   EXPECT_EQ(faired.non_manifold_vertices, 0u);
   EXPECT_EQ(faired.off_surface.size(), plain.off_surface.size());  // a flip moves no point off
   // Closed and oriented: every directed edge appears once, its reverse once.
