@@ -115,4 +115,28 @@ std::size_t fill_cavities(LabelState3d& s) {
     if (s.outside[c] && !reached[c]) s.outside[c] = 0, ++filled;
   return filled;
 }
+
+long surface_euler_near(const LabelState3d& s, std::span<const VertexId> vertices,
+                        std::vector<EdgeId>& edges) {
+  const FlatDt3& dt = *s.dt;
+  auto in = [&](VertexId w) { return std::binary_search(vertices.begin(), vertices.end(), w); };
+  long v_count = 0, f_count = 0;
+  edges.clear();
+  for (VertexId v : vertices) {
+    bool on = false;
+    for_each_triangle_at(dt, v, [&](TriangleId t) {
+      if (!s.on_surface(t)) return;
+      on = true;
+      const auto& tv = dt.tri_v[t];
+      if (tv[0] == v && in(tv[1]) && in(tv[2])) ++f_count;  // once, from its smallest vertex
+      for (EdgeId e : dt.tri_e[t])
+        if (dt.edge_v[e][0] == v && in(dt.edge_v[e][1])) edges.push_back(e);
+    });
+    v_count += on;
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return v_count - long(edges.size()) + f_count;
+}
+
 }  // namespace ishape

@@ -52,6 +52,12 @@ double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> ver
   for (EdgeId e : edges) sum += surface_edge_curvature(s, e).value_or(0);
   return sum;
 }
+
+// Union-find over component ids, smallest id as root.
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
 }  // namespace
 
 std::optional<double> surface_edge_curvature(const LabelState3d& s, EdgeId e) {
@@ -251,6 +257,43 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     if (groups[c] >= members.size()) members.resize(groups[c] + 1);
     members[groups[c]].push_back(c);
   }
+  // Outside regions (face-connected), merged as membranes join them: a membrane whose removal
+  // lowers the Euler characteristic by more than the regions it merges would open a handle.
+  std::vector<std::uint32_t> region, region_parent;
+  std::vector<EdgeId> euler_scratch;
+  auto handles_opened = [&](std::span<const CellId> cells, std::span<const VertexId> vertices, long euler_inside) {
+    if (region.empty()) {
+      region = components(
+          dt, [&](CellId c) { return s.outside[c] && label[c] == kOutside; }, [](TriangleId) { return true; });
+      std::uint32_t count = 0;
+      for (std::uint32_t x : region)
+        if (x != kNone) count = std::max(count, x + 1);
+      region_parent.resize(count);
+      for (std::uint32_t i = 0; i < count; ++i) region_parent[i] = i;
+    }
+    std::vector<std::uint32_t> roots;
+    for (CellId c : cells)
+      for (int i = 0; i < 4; ++i) {
+        const CellId d = dt.cell_n[c][i];
+        if (label[d] == kOutside && region[d] != kNone) roots.push_back(find_root(region_parent, region[d]));
+      }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    const long drop = euler_inside - surface_euler_near(s, vertices, euler_scratch);
+    return drop > 2 * (long(roots.size()) - 1);
+  };
+  auto merge_regions = [&](std::span<const CellId> cells) {
+    if (region.empty()) return;
+    std::uint32_t root = kNone;
+    for (CellId c : cells)
+      for (int i = 0; i < 4; ++i) {
+        const CellId d = dt.cell_n[c][i];
+        if (label[d] != kOutside || region[d] == kNone) continue;
+        const std::uint32_t r2 = find_root(region_parent, region[d]);
+        if (root == kNone) root = r2;
+        else if (r2 != root) region_parent[std::max(root, r2)] = std::min(root, r2), root = std::min(root, r2);
+      }
+  };
   for (const auto& cells : members) {
     bool touches_outside = false;
     std::vector<VertexId> vertices;
@@ -269,11 +312,12 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     bool give_outside = false;
     if (touches_outside) {
       const double h_inside = local_mean_curvature(s, vertices);
+      const long euler_inside = bad_inside == 0 ? surface_euler_near(s, vertices, euler_scratch) : 0;
       for (CellId c : cells) s.outside[c] = 1;
       const std::size_t bad_outside = violations();
       const double h_outside = local_mean_curvature(s, vertices);
       if (bad_outside == 0 && (bad_inside > 0 || h_outside < h_inside)) {
-        give_outside = true;
+        give_outside = bad_inside > 0 || !handles_opened(cells, vertices, euler_inside);
       } else if (bad_outside > 0 && bad_inside > 0) {
         give_outside = bad_outside < bad_inside;
         ++r.membranes_no_legal_choice;
@@ -283,6 +327,7 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     } else if (bad_inside > 0) {
       ++r.membranes_no_legal_choice;
     }
+    if (give_outside) merge_regions(cells);
     for (CellId c : cells) label[c] = give_outside ? kOutside : kBubble;
     ++(give_outside ? r.membranes_outside : r.membranes_inside);
   }

@@ -3,6 +3,7 @@
 // pieces, exposing a buried point, and the whole pipeline on points in convex position.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -95,6 +96,53 @@ TEST(Recon3dStages, SurfaceFanStatusAgreesWithTheFanOfTheSurfaceTriangles) {
     }
   }
   for (std::size_t k : seen) EXPECT_GT(k, 10u);  // every status occurs
+}
+
+// V - E + F counted from the extracted faces alone (no edge or triangle ids of the triangulation).
+long euler_of_faces(const std::vector<std::array<VertexId, 3>>& faces) {
+  std::set<VertexId> vertices;
+  std::set<std::pair<VertexId, VertexId>> edges;
+  for (const auto& f : faces)
+    for (int i = 0; i < 3; ++i) {
+      vertices.insert(f[i]);
+      edges.insert(std::minmax(f[i], f[(i + 1) % 3]));
+    }
+  return long(vertices.size()) - long(edges.size()) + long(faces.size());
+}
+
+// With every vertex the count is the whole surface's; around a changed group of cells, its
+// difference is the change of the whole surface's V - E + F.
+TEST(Recon3dStages, EulerCharacteristicNearCellsCountsTheWholeChange) {
+  const FlatDt3 dt = triangulate(sphere(120, true, 21));
+  std::vector<VertexId> all(dt.num_vertices());
+  for (VertexId v = 0; v < dt.num_vertices(); ++v) all[v] = v;
+  std::vector<EdgeId> scratch;
+  LabelState3d s = all_finite_inside(dt);
+  EXPECT_EQ(surface_euler_near(s, all, scratch), 2);  // the hull: a sphere
+  std::uint64_t pick = 5;
+  std::size_t changed = 0;
+  for (int round = 0; round < 200; ++round) {
+    // A finite cell and its finite neighbours flip together.
+    CellId c = CellId(synth::uniform01(pick) * dt.num_cells());
+    if (dt.is_infinite(c)) continue;
+    std::vector<CellId> group{c};
+    for (CellId d : dt.cell_n[c])
+      if (!dt.is_infinite(d) && synth::uniform01(pick) < 0.5) group.push_back(d);
+    std::vector<VertexId> near;
+    for (CellId g : group)
+      for (VertexId v : dt.cell_v[g]) near.push_back(v);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    const long whole_before = euler_of_faces(extract_surface(s));
+    const long near_before = surface_euler_near(s, near, scratch);
+    for (CellId g : group) s.outside[g] ^= 1;
+    const long whole_after = euler_of_faces(extract_surface(s));
+    EXPECT_EQ(surface_euler_near(s, near, scratch) - near_before, whole_after - whole_before)
+        << "round " << round;
+    EXPECT_EQ(surface_euler_near(s, all, scratch), whole_after) << "round " << round;
+    changed += whole_after != whole_before;
+  }
+  EXPECT_GT(changed, 20u);  // the labellings did change the topology
 }
 
 TEST(Recon3dStages, PinchedVertexIsNotOneFan) {

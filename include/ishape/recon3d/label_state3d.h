@@ -69,6 +69,13 @@ std::vector<VertexId> non_manifold_vertices(const LabelState3d& s);
 std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::uint8_t> wall,
                                         std::vector<std::uint32_t>* depth = nullptr);
 
+// V - E + F of the surface simplices whose vertices all lie in `vertices` (sorted ascending). A
+// label change of cells whose vertices are all in that set changes no other surface simplex, so
+// the difference of the counts before and after is the change of the surface's Euler
+// characteristic (with every vertex, the count is the whole surface's). `edges` is scratch.
+long surface_euler_near(const LabelState3d& s, std::span<const VertexId> vertices,
+                        std::vector<EdgeId>& edges);
+
 // Surface triangles in id order.
 std::vector<TriangleId> surface_triangles(const LabelState3d& s);
 

@@ -26,7 +26,9 @@ struct Sculpture3d {
 // against that component's own boundary (one shared facet: its opposite vertex must not be on it;
 // two: their opposite edge must not be), never through their smallest-circumradius facet. Each
 // bubble left is then given to the outside or kept inside, whichever is legal (no vertex left
-// non-manifold or without surface); if both are, the one with the smaller local Σ H_e.
+// non-manifold or without surface); if both are, the one with the smaller local Σ H_e, unless
+// going outside would open a handle (the surface's Euler characteristic drops by more than the
+// outside regions it merges account for): then it stays inside.
 Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall);
 
 // H_e (mean curvature, thesis §5.4) of edge e for the current surface: 0 without surface
