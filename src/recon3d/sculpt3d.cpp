@@ -262,6 +262,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   std::vector<std::uint32_t> region, region_parent;
   std::vector<EdgeId> euler_scratch;
   auto handles_opened = [&](std::span<const CellId> cells, std::span<const VertexId> vertices, long euler_inside) {
+    const long drop = euler_inside - surface_euler_near(s, vertices, euler_scratch);
+    if (drop <= 0) return false;  // no region needed (their count is at least 1)
     if (region.empty()) {
       region = components(
           dt, [&](CellId c) { return s.outside[c] && label[c] == kOutside; }, [](TriangleId) { return true; });
@@ -279,7 +281,6 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
       }
     std::sort(roots.begin(), roots.end());
     roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-    const long drop = euler_inside - surface_euler_near(s, vertices, euler_scratch);
     return drop > 2 * (long(roots.size()) - 1);
   };
   auto merge_regions = [&](std::span<const CellId> cells) {
