@@ -17,7 +17,7 @@
 namespace ishape::cli {
 
 // Exit codes (documented in README.md).
-enum Exit : int { kOk = 0, kBadInput = 1, kUsage = 2, kOutputFailed = 3, kInternal = 4 };
+enum Exit : int { kOk = 0, kBadInput = 1, kUsage = 2, kOutputFailed = 3, kInternal = 4, kOutOfMemory = 5 };
 
 struct CommonOptions {
   std::string report_path;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cinttypes>
+#include <csignal>
 #include <cstdio>
 #include <thread>
 
@@ -139,9 +140,12 @@ nlohmann::json spawn(const CheckOptions& o, int threads, int order, double tile_
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     if (WIFEXITED(status) && WEXITSTATUS(status) != 127) throw ConfigurationFailed{WEXITSTATUS(status)};
-    throw std::runtime_error("check: the configuration threads " + std::to_string(threads) +
-                             ", order " + std::to_string(order) + ", tile size " + tile +
-                             " did not run to its end");
+    const std::string how = WIFSIGNALED(status)
+                                ? " was killed by signal " + std::to_string(WTERMSIG(status)) +
+                                      (WTERMSIG(status) == SIGKILL ? " (by the system for lack of memory?)" : "")
+                                : " did not run to its end";
+    throw std::runtime_error("check: the configuration threads " + std::to_string(threads) + ", order " +
+                             std::to_string(order) + ", tile size " + tile + how);
   }
   return nlohmann::json::parse(text);
 }

@@ -1,6 +1,8 @@
 // ishape: the intrinsic shape of a point cloud (see README.md).
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <vector>
 
 #include "cli_common.h"
@@ -10,6 +12,9 @@
 
 int main(int argc, char** argv) {
   ishape::restart_with_huge_pages(argv);
+  // Under a file-size limit (ulimit -f) a write past it then fails with EFBIG and ends in the
+  // one-line error of a full disk, instead of the signal killing the process without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   using namespace ishape::cli;
   CLI::App app{"ishape: the intrinsic shape of a point cloud - a closed, manifold boundary "
                "through the points, with no parameters to tune"};
@@ -36,6 +41,11 @@ int main(int argc, char** argv) {
   } catch (const ishape::OutputError& e) {
     std::fprintf(stderr, "ishape: error: %s\n", e.what());
     return kOutputFailed;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "ishape: error: out of memory (reconstruct needs about 2 kB a point; `ishape bc0 "
+                 "--memory-limit SIZE` keeps its points and tiles on disk)\n");
+    return kOutOfMemory;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ishape: internal error: %s\n", e.what());
     return kInternal;

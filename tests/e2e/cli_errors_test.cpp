@@ -26,8 +26,9 @@ struct Result {
   std::string err;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = test::ishape_binary() + " " + args + " 2>&1 >/dev/null";
+// `limits`: shell commands run first (e.g. "ulimit -f 600").
+Result run(const std::string& args, const std::string& limits = "") {
+  const std::string cmd = (limits.empty() ? "" : limits + "; ") + test::ishape_binary() + " " + args + " 2>&1 >/dev/null";
   std::FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -287,6 +288,62 @@ TEST(CliErrors, TiledRunsKeepResumeAndCheckTheirWorkDirectory) {
   EXPECT_EQ(lines(blocked.err), 1) << blocked.err;
   EXPECT_NE(blocked.err.find("cannot create the work directory"), std::string::npos) << blocked.err;
   EXPECT_FALSE(std::filesystem::exists(dir() + "/wd_blocked.ply"));
+}
+
+// A disk that fills up during a tiled run, as a file-size limit makes it (the write fails the
+// same way, EFBIG instead of ENOSPC): one line naming the file, no output, the work directory
+// kept for --resume, which then ends with the one-tile result. And running out of memory.
+TEST(CliErrors, AFullDiskOrTooLittleMemoryEndsInOneLineAndResumeFinishes) {
+  std::string pts;
+  std::uint64_t seed = 11;
+  for (int i = 0; i < 20000; ++i) {
+    const double u = synth::uniform01(seed) * 2 - 1, a = synth::uniform01(seed) * 6.283185307179586;
+    const double s = std::sqrt(1 - u * u);
+    pts += std::to_string(4 * u) + " " + std::to_string(s * std::cos(a)) + " " + std::to_string(s * std::sin(a)) + "\n";
+  }
+  const std::string in = file("full_disk_input.xyz", pts), work = dir() + "/full_work";
+  const std::string one = dir() + "/full_one.ply", out = dir() + "/full_out.ply";
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  ASSERT_EQ(run("bc0 " + in + " -o " + one + " -q").code, 0);
+  std::filesystem::remove_all(work);
+  std::filesystem::remove(out);
+  // A spindle 8 long in two tiles, 7/8 of its points in the first. The limit, 1400 blocks (of
+  // 512 bytes in dash, 1024 in bash), lets the points' page file (480 kB) through but not that
+  // tile's triangulation (1.4 MB) and closure table (3.7 MB).
+  const std::string tiled = "bc0 " + in + " -o " + out + " -q --tile-size 7 --work-dir " + work;
+  const Result full = run(tiled, "ulimit -f 1400");
+  EXPECT_EQ(full.code, 3) << full.err;
+  EXPECT_EQ(lines(full.err), 1) << full.err;
+  EXPECT_NE(full.err.find(work + "/tile_"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("write failed"), std::string::npos) << full.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  ASSERT_TRUE(std::filesystem::exists(work));  // with what was finished, for --resume
+  const Result resumed = run(tiled + " --resume");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(slurp(one), slurp(out));
+  // The output itself over the limit.
+  std::filesystem::remove(out);
+  const Result output_full = run("bc0 " + in + " -o " + out + " -q", "ulimit -f 100");
+  EXPECT_EQ(output_full.code, 3) << output_full.err;
+  EXPECT_NE(output_full.err.find(out + ": write failed"), std::string::npos) << output_full.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Too little address space for the triangulation (200 000 points need about 400 MB; the
+  // program itself starts in less than 60): exit 5, one line.
+  std::string many;
+  for (int i = 0; i < 200000; ++i) {
+    const double u = synth::uniform01(seed) * 2 - 1, a = synth::uniform01(seed) * 6.283185307179586;
+    const double s = std::sqrt(1 - u * u);
+    many += std::to_string(s * std::cos(a)) + " " + std::to_string(s * std::sin(a)) + " " + std::to_string(u) + "\n";
+  }
+  const std::string big = file("out_of_memory_input.xyz", many);
+  const Result memory = run("reconstruct " + big + " -o " + out + " -q --threads 1", "ulimit -v 150000");
+  EXPECT_EQ(memory.code, 5) << memory.err;
+  EXPECT_EQ(lines(memory.err), 1) << memory.err;
+  EXPECT_NE(memory.err.find("out of memory"), std::string::npos) << memory.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(CliErrors, AMemoryLimitWithoutTileSizeChoosesTilesOnlyWhenOneTileDoesNotFit) {
