@@ -25,6 +25,7 @@ void restart_with_huge_pages(char** argv) {
 void keep_freed_memory() {
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
+  mallopt(M_ARENA_MAX, 1);
 }
 
 }  // namespace ishape

@@ -17,8 +17,10 @@ void restart_with_huge_pages(char** argv);
 // per-cell and per-triangle arrays many times; each large block came fresh from the system and
 // its huge pages were zeroed by the kernel again: on 10^6 points 26 800 page faults, 15% of the
 // samples in the kernel's page zeroing (now 3 400). Costs about 5% more peak memory there
-// (docs/performance-3d.md). For one-tile runs; the tiled pipeline returns its heap on purpose
-// (tiles/tiled_bc0.cpp).
+// (docs/performance-3d.md). Also one malloc arena for every thread (M_ARENA_MAX 1): parallel
+// CGAL's insertion frees its cells into a worker's arena, which the main thread's next arrays
+// could not reuse (10^6 points on two threads: the Delaunay stage 8.6 -> 7.5 s). For one-tile
+// runs; the tiled pipeline returns its heap on purpose (tiles/tiled_bc0.cpp).
 void keep_freed_memory();
 
 }  // namespace ishape
