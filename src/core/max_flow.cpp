@@ -38,6 +38,7 @@ void MaxFlow::add_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity v
   if (arcs_ready_) throw std::logic_error("MaxFlow::add_edge after set_edges");
   if (u >= nodes_ || v >= nodes_) throw std::out_of_range("MaxFlow: edge to a node that does not exist");
   if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
+  if (uv + vu > kMaxEdgeCapacity) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
   if (u == v) return;  // a loop carries no flow
   edges_.push_back({u, v, uv, vu});
 }
@@ -164,17 +165,17 @@ void MaxFlow::augment(std::uint32_t bridge) {
   const std::uint32_t s_end = tail(bridge), t_end = head_[bridge];
   // Bottleneck along the S tree from s_end up to the source, the bridge, and down the T tree to
   // the sink; the tree arcs are noted on the way, so the update does not walk the trees again.
-  Capacity f = residual_[bridge];
+  Capacity f = residual_[bridge];  // the residuals fit in 32 bits, the path's minimum too
   path_.clear();
   std::uint32_t s_root = s_end, t_root = t_end;
   for (std::uint32_t p; (p = parent_[s_root]) != kTerminal; s_root = head_[p]) {
-    f = std::min(f, residual_[sister_[p]]);  // parent -> v
+    f = std::min<Capacity>(f, residual_[sister_[p]]);  // parent -> v
     path_.push_back(s_root), path_.push_back(p);
   }
   f = std::min(f, terminal_[s_root]);
   const std::size_t s_part = path_.size();
   for (std::uint32_t p; (p = parent_[t_root]) != kTerminal; t_root = head_[p]) {
-    f = std::min(f, residual_[p]);  // v -> parent
+    f = std::min<Capacity>(f, residual_[p]);  // v -> parent
     path_.push_back(t_root), path_.push_back(p);
   }
   f = std::min(f, -terminal_[t_root]);

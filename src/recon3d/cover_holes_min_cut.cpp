@@ -164,7 +164,8 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
       graph.set_edges([&](auto add) {
         for (TriangleId t : passes) {
           const auto& c = dt.tri_c[t];
-          const Capacity w = weight(t);
+          // Both directions in 32 bits: the largest triangle's 2^31 loses one unit.
+          const Capacity w = std::min(weight(t), MaxFlow::kMaxEdgeCapacity / 2);
           add(node[c[0]], node[c[1]], w, w);
         }
       });

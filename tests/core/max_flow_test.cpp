@@ -60,6 +60,8 @@ void random_case(std::mt19937_64& rng, int n, int edges, int terminals, Capacity
                  MaxFlow& flow, Oracle& oracle, bool at_once = false) {
   std::uniform_int_distribution<int> node(0, n - 1);
   std::uniform_int_distribution<Capacity> cap(0, max_cap);
+  // An edge's two capacities share 32 bits of range (MaxFlow::kMaxEdgeCapacity); terminals do not.
+  std::uniform_int_distribution<Capacity> edge_cap(0, std::min(max_cap, MaxFlow::kMaxEdgeCapacity / 2));
   struct Edge {
     std::uint32_t u, v;
     Capacity uv, vu;
@@ -67,7 +69,7 @@ void random_case(std::mt19937_64& rng, int n, int edges, int terminals, Capacity
   std::vector<Edge> list;
   for (int k = 0; k < edges; ++k) {
     const int u = node(rng), v = node(rng);
-    const Capacity uv = cap(rng), vu = rng() % 3 == 0 ? 0 : cap(rng);
+    const Capacity uv = edge_cap(rng), vu = rng() % 3 == 0 ? 0 : edge_cap(rng);
     if (at_once) list.push_back({std::uint32_t(u), std::uint32_t(v), uv, vu});
     else flow.add_edge(u, v, uv, vu);
     if (u != v) oracle.cap[u][v] += uv, oracle.cap[v][u] += vu;
@@ -143,8 +145,33 @@ TEST(MaxFlow, RejectsMisuse) {
   EXPECT_THROW(flow.source_side(), std::logic_error);
   EXPECT_THROW(flow.add_edge(0, 2, 1, 1), std::out_of_range);
   EXPECT_THROW(flow.add_terminal(2, 1, 0), std::out_of_range);
+  EXPECT_THROW(flow.add_edge(0, 1, MaxFlow::kMaxEdgeCapacity, 1), std::invalid_argument);
   flow.solve();
   EXPECT_THROW(flow.solve(), std::logic_error);
+}
+
+// Edges at the 32-bit limit and terminals far above it: residuals that fill the range without
+// wrapping, in both directions.
+TEST(MaxFlow, EdgesAtTheirCapacityLimitAndLargeTerminals) {
+  const Capacity half = MaxFlow::kMaxEdgeCapacity / 2, big = Capacity(1) << 40;
+  MaxFlow flow(4);
+  flow.add_edge(0, 1, half, half);
+  flow.add_edge(1, 2, MaxFlow::kMaxEdgeCapacity, 0);
+  flow.add_edge(0, 2, half, half);
+  flow.add_edge(2, 3, half + 1, half);
+  flow.add_terminal(0, big, 0);
+  flow.add_terminal(3, 0, big);
+  flow.add_terminal(1, big, 0);
+  // Into 2: from 0 directly (half) and through 1 (at most 2^32 - 1 from 0 and 1 together); out of
+  // 2 only to 3 (half + 1): the cut is the one edge 2 -> 3.
+  EXPECT_EQ(flow.solve(), half + 1);
+  EXPECT_EQ(flow.source_side(), (std::vector<std::uint8_t>{1, 1, 1, 0}));
+  MaxFlow wide(2);
+  wide.add_edge(0, 1, MaxFlow::kMaxEdgeCapacity, 0);
+  wide.add_terminal(0, big, 0);
+  wide.add_terminal(1, 0, big);
+  EXPECT_EQ(wide.solve(), MaxFlow::kMaxEdgeCapacity);
+  EXPECT_EQ(wide.source_side(), (std::vector<std::uint8_t>{1, 0}));
 }
 
 

@@ -21,7 +21,9 @@ class MaxFlow {
 
   // Capacity from the source into v and from v to the sink (adds to earlier calls).
   void add_terminal(std::uint32_t v, Capacity from_source, Capacity to_sink);
-  // u -> v with capacity uv and v -> u with capacity vu.
+  // u -> v with capacity uv and v -> u with capacity vu; uv + vu at most kMaxEdgeCapacity (an
+  // edge's two residuals are stored in 32 bits each: the arcs are the largest arrays).
+  static constexpr Capacity kMaxEdgeCapacity = 0xffffffffLL;
   void add_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu);
   // Every edge at once, instead of add_edge: `each(add)` must call add(u, v, uv, vu) once per
   // edge, in the same order each time it is called. It is called twice (to count each node's
@@ -60,11 +62,12 @@ class MaxFlow {
   void size_arcs();
   void place_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu) {
     if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
+    if (uv + vu > kMaxEdgeCapacity) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
     if (u == v) return;  // a loop carries no flow
     const std::uint32_t a = first_[u]++, b = first_[v]++;
     head_[a] = v, head_[b] = u;
     sister_[a] = b, sister_[b] = a;
-    residual_[a] = uv, residual_[b] = vu;
+    residual_[a] = Residual(uv), residual_[b] = Residual(vu);
   }
   void finish_arcs();
   void grow_and_augment();
@@ -82,7 +85,9 @@ class MaxFlow {
 
   // Arcs by tail (compressed rows): head, the reverse arc, residual capacity.
   std::vector<std::uint32_t> first_, head_, sister_;
-  std::vector<Capacity> residual_;
+  // An arc's residual plus its reverse's is the edge's uv + vu, so 32 bits hold each.
+  using Residual = std::uint32_t;
+  std::vector<Residual> residual_;
   // Per node: residual terminal capacity (> 0 from the source, < 0 to the sink), the arc to its
   // parent in its search tree (or one of the marks below), the tree, the active queue link, and
   // the time stamp and distance to the terminal that speed up adoption.
