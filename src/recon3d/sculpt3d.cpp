@@ -226,8 +226,6 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     }
   };
   for (CellId q = 0; q < nc; ++q) push_cell(q);
-  std::vector<std::uint32_t> pushed_at(nc, 0);
-  std::uint32_t stamp = 0;
   while (!heap.empty()) {
     const auto [p, q, a] = heap.top();
     heap.pop();
@@ -240,12 +238,12 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     label[q] = a;
     if (a == kOutside) s.outside[q] = 1, ++r.moved_outside;
     else ++r.moved_inside;
-    // Priorities that can change: the bubble cells sharing a vertex with q (each once; a cell
-    // around two or three of q's vertices would otherwise be pushed that many times).
-    ++stamp;
-    for (VertexId v : dt.cell_v[q])
-      for (CellId c : dt.cells_around(v))
-        if (label[c] == kBubble && pushed_at[c] != stamp) pushed_at[c] = stamp, push_cell(c);
+    // Only q's face neighbours can gain a priority or a higher one (their facets shared with a
+    // changed). Any other bubble cell around q's vertices keeps its facets' labels; a vertex or
+    // edge of q can only become part of a's boundary, never leave it (q only joined a), so such a
+    // cell's moves can only turn illegal, which the check at the pop above catches.
+    for (CellId c : dt.cell_n[q])
+      if (label[c] == kBubble) push_cell(c);
   }
 
   // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.
