@@ -43,14 +43,13 @@ Fairing3d fair_3d(LabelState3d& s, double min_gain) {
     std::array<EdgeId, 6> edges;
     int m = 0;
     for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) edges[m++] = find_edge(dt, v[i], v[j]);
+      for (int j = i + 1; j < 4; ++j) edges[m++] = cell_edge(dt, q, i, j);
     const VertexId x = dt.edge_v[e][0], y = dt.edge_v[e][1];
-    VertexId o[2];
-    int n = 0;
-    for (VertexId w : v)
-      if (w != x && w != y) o[n++] = w;
+    int o[2], n = 0;  // the corners off e
+    for (int i = 0; i < 4; ++i)
+      if (v[i] != x && v[i] != y) o[n++] = i;
     bool opposite_on_surface = false;
-    for (TriangleId t : dt.triangles_around(find_edge(dt, o[0], o[1])))
+    for (TriangleId t : dt.triangles_around(cell_edge(dt, q, o[0], o[1])))
       opposite_on_surface = opposite_on_surface || s.on_surface(t);
     if (opposite_on_surface) continue;
     double before = 0, after = 0;

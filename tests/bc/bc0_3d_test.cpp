@@ -150,6 +150,25 @@ TEST(FlatDt3, IdsAreCanonicalForShuffledInputAndTwoThreads) {
   EXPECT_EQ(one.vertex_cells, two.vertex_cells);
 }
 
+// cell_edge reads a facet's edges; find_edge searches the sorted edge list: the same ids.
+TEST(FlatDt3, CellEdgeIsTheEdgeFindEdgeFinds) {
+  std::vector<Point3> raw;
+  std::uint64_t seed = 17;
+  for (int i = 0; i < 400; ++i) raw.push_back({synth::uniform01(seed), synth::uniform01(seed), synth::uniform01(seed)});
+  const FlatDt3 dt = dt_of(raw);
+  std::size_t checked = 0;
+  for (CellId c = 0; c < dt.num_cells(); ++c) {
+    if (dt.is_infinite(c)) continue;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i == j) continue;
+        ASSERT_EQ(cell_edge(dt, c, i, j), find_edge(dt, dt.cell_v[c][i], dt.cell_v[c][j])) << c << " " << i << " " << j;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 10000u);
+}
+
 TEST(Bc0_3d, RegularGridManyCosphericalPoints) {
   const auto p = grid(6);
   const FlatDt3 dt = dt_of(p);

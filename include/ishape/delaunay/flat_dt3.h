@@ -68,6 +68,17 @@ inline EdgeId find_edge(const FlatDt3& dt, VertexId a, VertexId b) {
   const auto it = std::lower_bound(dt.edge_v.begin(), dt.edge_v.end(), key);
   return it != dt.edge_v.end() && *it == key ? EdgeId(it - dt.edge_v.begin()) : kNone;
 }
+// The edge between corners i and j (i != j) of finite cell c: read from a facet that holds both,
+// so no search over the edges (find_edge's binary search misses the cache at every step).
+inline EdgeId cell_edge(const FlatDt3& dt, CellId c, int i, int j) {
+  int k = 0;
+  while (k == i || k == j) ++k;  // the facet opposite corner k holds corners i and j
+  const TriangleId t = dt.cell_t[c][k];
+  const auto& tv = dt.tri_v[t];
+  const VertexId a = std::min(dt.cell_v[c][i], dt.cell_v[c][j]), b = std::max(dt.cell_v[c][i], dt.cell_v[c][j]);
+  // tri_e's order: v0v1, v0v2, v1v2 of the ascending triangle.
+  return dt.tri_e[t][a == tv[0] ? (b == tv[1] ? 0 : 1) : 2];
+}
 // The finite triangle with these vertices (ascending), or kNone: among those around its first edge.
 inline TriangleId find_triangle(const FlatDt3& dt, const std::array<VertexId, 3>& v) {
   const EdgeId e = find_edge(dt, v[0], v[1]);
