@@ -38,7 +38,7 @@ void MaxFlow::add_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity v
   if (arcs_ready_) throw std::logic_error("MaxFlow::add_edge after set_edges");
   if (u >= nodes_ || v >= nodes_) throw std::out_of_range("MaxFlow: edge to a node that does not exist");
   if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
-  if (uv + vu > kMaxEdgeCapacity) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
+  if (uv > kMaxEdgeCapacity || vu > kMaxEdgeCapacity - uv) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
   if (u == v) return;  // a loop carries no flow
   edges_.push_back({u, v, uv, vu});
 }

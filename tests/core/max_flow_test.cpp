@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <queue>
+#include <limits>
 #include <random>
 
 namespace ishape {
@@ -146,6 +147,8 @@ TEST(MaxFlow, RejectsMisuse) {
   EXPECT_THROW(flow.add_edge(0, 2, 1, 1), std::out_of_range);
   EXPECT_THROW(flow.add_terminal(2, 1, 0), std::out_of_range);
   EXPECT_THROW(flow.add_edge(0, 1, MaxFlow::kMaxEdgeCapacity, 1), std::invalid_argument);
+  EXPECT_THROW(flow.add_edge(0, 1, std::numeric_limits<Capacity>::max(), std::numeric_limits<Capacity>::max()),
+               std::invalid_argument);
   flow.solve();
   EXPECT_THROW(flow.solve(), std::logic_error);
 }

@@ -62,7 +62,7 @@ class MaxFlow {
   void size_arcs();
   void place_edge(std::uint32_t u, std::uint32_t v, Capacity uv, Capacity vu) {
     if (uv < 0 || vu < 0) throw std::invalid_argument("MaxFlow: negative capacity");
-    if (uv + vu > kMaxEdgeCapacity) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
+    if (uv > kMaxEdgeCapacity || vu > kMaxEdgeCapacity - uv) throw std::invalid_argument("MaxFlow: edge capacity above kMaxEdgeCapacity");
     if (u == v) return;  // a loop carries no flow
     const std::uint32_t a = first_[u]++, b = first_[v]++;
     head_[a] = v, head_[b] = u;
