@@ -84,6 +84,19 @@ TEST(MeshCheck, PinchedVertexIsDetected) {
   EXPECT_EQ(t.components, 2u);  // components are edge-connected
 }
 
+TEST(MeshCheck, DuplicateAndDegenerateFacesAreCounted) {
+  MeshData m = tetrahedron();
+  const auto f = m.triangles[1];
+  m.triangles.push_back({f[1], f[2], f[0]});  // the same corners, rotated
+  m.triangles.push_back({f[2], f[1], f[0]});  // and reversed
+  m.triangles.push_back({0, 0, 1});           // a repeated corner
+  const MeshTopology t = mesh_topology(m);
+  EXPECT_EQ(t.duplicate_faces, 2u);
+  EXPECT_EQ(t.degenerate_faces, 1u);
+  EXPECT_EQ(t.non_manifold_edges, 3u);  // f's edges carry three faces each
+  EXPECT_FALSE(t.genus.has_value());
+}
+
 TEST(MeshCheck, FlippedFaceIsNotConsistentlyOriented) {
   MeshData m = tetrahedron();
   std::swap(m.triangles[0][0], m.triangles[0][1]);
