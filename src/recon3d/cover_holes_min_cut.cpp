@@ -31,27 +31,33 @@ struct Term {
 };
 
 // The outside cells within `radius` crossings of the term cells (across non-wall triangles
-// between outside cells), breadth first; `hops` gets each one's distance (kNone beyond).
+// between outside cells), breadth first; `hops` gets each one's distance (kNone beyond), `ball`
+// the finite ones, ascending.
 void ball_around(const FlatDt3& dt, std::span<const std::uint8_t> wall,
                  std::span<const std::uint8_t> outside, const std::vector<Term>& terms,
-                 std::uint32_t radius, std::vector<std::uint32_t>& hops) {
+                 std::uint32_t radius, std::vector<std::uint32_t>& hops, std::vector<CellId>& ball) {
   hops.assign(dt.num_cells(), kNone);
+  ball.clear();
   std::vector<CellId> layer, next;
   for (const Term& t : terms)
     for (CellId c : {t.deep, t.shallow})
       if (c != kNone && hops[c] == kNone) hops[c] = 0, layer.push_back(c);
-  for (std::uint32_t d = 1; d <= radius && !layer.empty(); ++d) {
+  for (std::uint32_t d = 0; !layer.empty(); ++d) {
+    for (CellId c : layer)
+      if (!dt.is_infinite(c)) ball.push_back(c);
+    if (d == radius) break;
     next.clear();
     for (CellId c : layer)
       for (int i = 0; i < 4; ++i) {
         const TriangleId t = dt.cell_t[c][i];
         const CellId n = dt.cell_n[c][i];
         if ((t != kNone && wall[t]) || !outside[n] || hops[n] != kNone) continue;
-        hops[n] = d;
+        hops[n] = d + 1;
         next.push_back(n);
       }
     layer.swap(next);
   }
+  std::sort(ball.begin(), ball.end());
 }
 }  // namespace
 
@@ -90,6 +96,19 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
   };
   std::vector<std::uint8_t> outside;
   bool outside_current = false;  // whether `outside` is the flood under the walls as they are now
+  std::vector<CellId> infinite_cells, ball;
+  for (CellId c = 0; c < nc; ++c)
+    if (dt.is_infinite(c)) infinite_cells.push_back(c);
+  // node[] is reset before each graph: everywhere after a graph of every outside cell, else only
+  // where the last ball set it.
+  bool node_everywhere = true;
+  auto reset_nodes = [&] {
+    if (node_everywhere) std::fill(node.begin(), node.end(), kNone);
+    else
+      for (CellId c : ball) node[c] = kNone;
+    for (CellId c : infinite_cells) node[c] = kNone;
+    node_everywhere = false;
+  };
   for (int round = 0; round < max_rounds; ++round) {
     HoleCoverRound info;
     info.oriented = round > 0;  // orientation on the bare BC0 is a coin flip (§3.9)
@@ -144,22 +163,34 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
     std::vector<TriangleId> passes;
     std::uint32_t nodes = 0;
     for (;;) {
-      if (radius != kNone) ball_around(dt, wall, outside, terms, radius, hops);
-      auto in_ball = [&](CellId c) { return radius == kNone || hops[c] != kNone; };
-      // Nodes: the ball's finite cells in layout order, then one for the infinite cells.
+      // Nodes: every outside finite cell in layout order, or the ball's (ascending: the cut does
+      // not depend on the numbering, and a ball is small), then one for the infinite cells.
+      reset_nodes();
       nodes = 0;
-      std::fill(node.begin(), node.end(), kNone);
-      for (CellId c : layout)
-        if (outside[c] && in_ball(c)) node[c] = nodes++;
-      const std::uint32_t infinite = nodes;
-      for (CellId c = 0; c < nc; ++c)
-        if (dt.is_infinite(c)) node[c] = infinite;
       passes.clear();
-      for (TriangleId t = 0; t < nt; ++t) {
-        const auto& c = dt.tri_c[t];
-        if (!wall[t] && outside[c[0]] && outside[c[1]] && node[c[0]] != kNone && node[c[1]] != kNone)
-          passes.push_back(t);
+      if (radius == kNone) {
+        node_everywhere = true;
+        for (CellId c : layout)
+          if (outside[c]) node[c] = nodes++;
+        for (CellId c : infinite_cells) node[c] = nodes;
+        for (TriangleId t = 0; t < nt; ++t) {
+          const auto& c = dt.tri_c[t];
+          if (!wall[t] && node[c[0]] != kNone && node[c[1]] != kNone) passes.push_back(t);
+        }
+      } else {
+        ball_around(dt, wall, outside, terms, radius, hops, ball);
+        for (CellId c : ball) node[c] = nodes++;
+        for (CellId c : infinite_cells) node[c] = nodes;
+        // The passes from the ball cells' facets: each once, from the triangle's first cell, or
+        // from the ball cell when the other side is the infinite node.
+        for (CellId c : ball)
+          for (int i = 0; i < 4; ++i) {
+            const TriangleId t = dt.cell_t[c][i];
+            const CellId d = dt.cell_n[c][i];
+            if (!wall[t] && node[d] != kNone && (dt.tri_c[t][0] == c || node[d] == nodes)) passes.push_back(t);
+          }
       }
+      const std::uint32_t infinite = nodes;
       MaxFlow graph(nodes + 1);
       graph.set_edges([&](auto add) {
         for (TriangleId t : passes) {
@@ -175,16 +206,15 @@ HoleCover3d cover_holes_min_cut(const FlatDt3& dt, std::vector<std::uint8_t>& wa
       }
       graph.add_terminal(infinite, 0, kInfinite);
       if (radius != kNone)
-        for (CellId c = 0; c < nc; ++c)
-          if (hops[c] == radius && node[c] != kNone && node[c] != infinite)
-            graph.add_terminal(node[c], 0, kInfinite);
+        for (CellId c : ball)
+          if (hops[c] == radius) graph.add_terminal(node[c], 0, kInfinite);
       const double flow = double(graph.solve());
       reached = graph.source_side();
       info.flow = flow / kScale;
       if (radius == kNone) break;
       bool near_rim = false;
-      for (CellId c = 0; c < nc && !near_rim; ++c)
-        near_rim = node[c] != kNone && node[c] < nodes && reached[node[c]] && hops[c] + 1 >= radius;
+      for (CellId c : ball)
+        near_rim = near_rim || (reached[node[c]] && hops[c] + 1 >= radius);
       if (!near_rim) break;
       radius = radius >= (1u << 20) ? kNone : radius * 2;
     }
