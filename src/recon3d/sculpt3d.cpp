@@ -5,6 +5,7 @@
 #include <queue>
 #include <tuple>
 
+#include "ishape/core/union_find.h"
 #include "ishape/recon3d/geometry3d.h"
 
 namespace ishape {
@@ -51,12 +52,6 @@ double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> ver
   double sum = 0;
   for (EdgeId e : edges) sum += surface_edge_curvature(s, e).value_or(0);
   return sum;
-}
-
-// Union-find over component ids, smallest id as root.
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
 }
 }  // namespace
 
@@ -257,7 +252,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   }
   // Outside regions (face-connected), merged as membranes join them: a membrane whose removal
   // lowers the Euler characteristic by more than the regions it merges would open a handle.
-  std::vector<std::uint32_t> region, region_parent;
+  std::vector<std::uint32_t> region;
+  CompactSets merged;
   std::vector<EdgeId> euler_scratch;
   auto handles_opened = [&](std::span<const CellId> cells, std::span<const VertexId> vertices, long euler_inside) {
     const long drop = euler_inside - surface_euler_near(s, vertices, euler_scratch);
@@ -268,14 +264,13 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
       std::uint32_t count = 0;
       for (std::uint32_t x : region)
         if (x != kNone) count = std::max(count, x + 1);
-      region_parent.resize(count);
-      for (std::uint32_t i = 0; i < count; ++i) region_parent[i] = i;
+      merged.reset(count);
     }
     std::vector<std::uint32_t> roots;
     for (CellId c : cells)
       for (int i = 0; i < 4; ++i) {
         const CellId d = dt.cell_n[c][i];
-        if (label[d] == kOutside && region[d] != kNone) roots.push_back(find_root(region_parent, region[d]));
+        if (label[d] == kOutside && region[d] != kNone) roots.push_back(merged.find(region[d]));
       }
     std::sort(roots.begin(), roots.end());
     roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
@@ -283,14 +278,13 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   };
   auto merge_regions = [&](std::span<const CellId> cells) {
     if (region.empty()) return;
-    std::uint32_t root = kNone;
+    std::uint32_t first = kNone;
     for (CellId c : cells)
       for (int i = 0; i < 4; ++i) {
         const CellId d = dt.cell_n[c][i];
         if (label[d] != kOutside || region[d] == kNone) continue;
-        const std::uint32_t r2 = find_root(region_parent, region[d]);
-        if (root == kNone) root = r2;
-        else if (r2 != root) region_parent[std::max(root, r2)] = std::min(root, r2), root = std::min(root, r2);
+        if (first == kNone) first = region[d];
+        else merged.unite(first, region[d]);
       }
   };
   for (const auto& cells : members) {
