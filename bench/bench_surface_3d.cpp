@@ -8,6 +8,9 @@
 //   ishape_bench_surface_3d --corpus DIR            every closed manifold mesh in DIR (.off), its
 //                                                   vertex set through both tools, and a tally
 //                                                   (DIR: e.g. libcgal-demo's data/meshes)
+//   ishape_bench_surface_3d --dense [--sizes N,..] [--seeds S,..]
+//                                                   uniform samples of the shared meshes at those
+//                                                   sizes and seeds through both tools, and a tally
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -180,6 +183,43 @@ int corpus(const std::string& dir, std::size_t min_vertices, std::size_t max_ver
   return 0;
 }
 
+// Dense uniform samples: the easiest input in principle, and one the bars (vertex sets and their
+// subsets) do not cover. Each shared mesh at each size and seed through both tools.
+int dense(const std::string& dir, const std::vector<std::size_t>& sizes, const std::vector<std::uint64_t>& seeds) {
+  std::printf("| input | points | seed | tool | seconds | closed manifold | boundary edges | uninterpolated | "
+              "components | genus (truth) | Hausdorff / diagonal |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  Tally ours, afsr;
+  for (const char* model : {"knot", "elephant", "fandisk", "triceratops"}) {
+    const std::string path = dir + "/" + model + ".off";
+    if (!std::filesystem::exists(path)) {
+      std::fprintf(stderr, "ishape_bench_surface_3d: %s: missing, skipped\n", path.c_str());
+      continue;
+    }
+    const MeshData truth = read_mesh_file(path, true);
+    const auto truth_genus = mesh_topology(truth).genus;
+    for (std::size_t n : sizes)
+      for (std::uint64_t seed : seeds) {
+        const PointSet set = canonicalize(synth::sample_surface(truth, n, 1, 0, seed), 3);
+        for (int tool = 0; tool < 2; ++tool) {
+          const Row r = tool == 0 ? run_ishape(set, &truth) : run_afsr(set, &truth);
+          const auto& t = r.q.topology;
+          std::printf("| %s | %zu | %llu | %s | %.2f | %s | %zu | %zu | %zu | %s (%s) | %.4f |\n", model, n,
+                      static_cast<unsigned long long>(seed), tool == 0 ? "ishape" : "CGAL AFSR", r.seconds,
+                      r.q.closed_manifold() ? "yes" : "no", t.boundary_edges, r.q.uninterpolated, t.components,
+                      t.genus ? std::to_string(*t.genus).c_str() : "-",
+                      truth_genus ? std::to_string(*truth_genus).c_str() : "-", r.q.truth->hausdorff_relative);
+          std::fflush(stdout);
+          (tool == 0 ? ours : afsr).add(r, truth_genus.value_or(-1000));
+        }
+      }
+  }
+  std::printf("\n| tool | inputs | closed manifold | and one component | and the truth's genus | uninterpolated <= 0.5%% | "
+              "Hausdorff <= 1%% | seconds |\n|---|---|---|---|---|---|---|---|\n");
+  ours.print("ishape");
+  afsr.print("CGAL AFSR");
+  return 0;
+}
+
 int speed(std::size_t n, int repeat) {
   const MeshData mesh = read_mesh_file(ISHAPE_DEFAULT_BENCH_MESH, true);
   std::vector<Point3> raw = synth::sample_surface(mesh, n, 1, 0, 1);
@@ -244,8 +284,15 @@ int main(int argc, char** argv) {
   app.add_option("--speed", n, "time the reconstruction of this many sampled points instead")
       ->check(CLI::Range(1000, 100000000));
   app.add_option("--repeat", repeat, "repetitions for --speed (medians)")->check(CLI::Range(1, 50));
+  bool dense_samples = false;
+  std::vector<std::size_t> sizes{100000, 200000, 300000, 500000};
+  std::vector<std::uint64_t> seeds{1, 2};
+  app.add_flag("--dense", dense_samples, "instead: uniform samples of the shared meshes (--sizes, --seeds)");
+  app.add_option("--sizes", sizes, "--dense: sample sizes")->delimiter(',')->check(CLI::Range(100, 100000000));
+  app.add_option("--seeds", seeds, "--dense: sampling seeds")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {
+    if (dense_samples) return dense(dir, sizes, seeds);
     if (!corpus_dir.empty()) return corpus(corpus_dir, min_vertices, max_vertices);
     return n ? speed(n, repeat) : compare(dir);
   } catch (const std::exception& e) {
