@@ -1,6 +1,7 @@
 #include "ishape/recon3d/star_repair3d.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -43,6 +44,13 @@ std::vector<std::vector<CellId>> star_groups(const LabelState3d& s, VertexId v) 
     std::sort(groups[g].begin(), groups[g].end());
   }
   return groups;
+}
+// λ² of the longest facet of the cells (finite cells only).
+double longest_facet(const FlatDt3& dt, const std::vector<CellId>& cells) {
+  double longest = 0;
+  for (CellId c : cells)
+    for (TriangleId t : dt.cell_t[c]) longest = std::max(longest, dt.tri_len2[t]);
+  return longest;
 }
 }  // namespace
 
@@ -100,15 +108,26 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
       using Rank = std::tuple<bool, bool, bool, std::size_t, CellId>;  // lower is preferred
       int best = -1;
       Rank best_rank{};
-      for (int g = 0; g < int(groups.size()); ++g) {
+      // The outside groups of the smallest cells at v may bury a point: filling such a pocket
+      // beats filling the large cells of open space beside it, which would bridge a concavity
+      // (the buried point is exposed again after sculpturing).
+      std::vector<double> size_of(groups.size(), -1);  // λ² of the group's longest facet, -1: infinite
+      double smallest = std::numeric_limits<double>::infinity();
+      for (std::size_t g = 0; g < groups.size(); ++g) {
         if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
           continue;
+        size_of[g] = longest_facet(dt, groups[g]);
+        smallest = std::min(smallest, size_of[g]);
+      }
+      for (int g = 0; g < int(groups.size()); ++g) {
+        if (size_of[g] < 0) continue;
         // A vertex visited again and again is in a cycle with its neighbours: from then on,
         // avoid undoing an earlier flip of this run.
         const bool undoes = visits[v] > kPatientVisits &&
                             std::any_of(groups[g].begin(), groups[g].end(),
                                         [&](CellId c) { return flipped.count(c) != 0; });
-        const Rank rank{undoes, keep_points && buries_a_point(groups[g]), !s.outside[groups[g][0]],
+        const bool pocket = s.outside[groups[g][0]] && size_of[g] == smallest;
+        const Rank rank{undoes, keep_points && !pocket && buries_a_point(groups[g]), !s.outside[groups[g][0]],
                         groups[g].size(), groups[g][0]};
         if (best < 0 || rank < best_rank) best = g, best_rank = rank;
       }

@@ -16,6 +16,7 @@
 #include "ishape/io/read_mesh.h"
 #include "ishape/mesh/surface_quality.h"
 #include "ishape/recon3d/reconstruct3d.h"
+#include "ishape/synth/surface_sample.h"
 #include "ishape/synth/vertex_variants.h"
 
 namespace ishape {
@@ -192,6 +193,34 @@ TEST(Surface3dQuality, SparseKnotKeepsItsHandle) {
   EXPECT_EQ(t.components, 1u);
   ASSERT_TRUE(t.genus.has_value());
   EXPECT_EQ(*t.genus, 1);
+}
+
+}  // namespace ishape
+
+namespace ishape {
+
+// A dense uniform sample, the easiest input: at one vertex the star repair had a small outside
+// pocket (whose filling buries a point) beside the large cells of the open space under the
+// elephant's belly, and filled those instead: a web 0.44 across, Hausdorff 8.8% of the diagonal.
+// The pocket is filled now (star_repair3d.cpp).
+TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
+  const std::string dir = test::shared_data_dir();
+  const std::string path = dir + "/3d/elephant.off";
+  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const PointSet set = canonicalize(synth::sample_surface(truth, 200000, 1, 0, 2), 3);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
+  MeshData mesh;
+  mesh.vertices = set.points;
+  mesh.triangles = r.faces;
+  const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
+  EXPECT_TRUE(q.closed_manifold());
+  EXPECT_EQ(q.topology.components, 1u);
+  EXPECT_EQ(q.topology.genus.value_or(-1), 3);
+  EXPECT_TRUE(r.off_surface.empty());
+  ASSERT_TRUE(q.truth.has_value());
+  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a bridge across the concavity";
 }
 
 }  // namespace ishape

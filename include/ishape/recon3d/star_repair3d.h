@@ -22,8 +22,10 @@ struct StarRepair3d {
 // surface vertex fall into groups of equal label, connected through triangles at the vertex; the
 // vertex is manifold exactly when there are two. While a vertex has more, one group changes label:
 // never a group with an infinite cell; with `keep_points`, never one whose change leaves a vertex
-// without surface; then outside groups before inside ones (filling keeps thin parts connected,
-// carving cuts them), then the fewest cells, then the smallest cell id. Vertices are visited
+// without surface, unless it is an outside group of the smallest cells at the vertex (its longest
+// facet no longer than any other group's: a pocket, filled rather than the open space beside it);
+// then outside groups before inside ones (filling keeps thin parts connected, carving cuts them),
+// then the fewest cells, then the smallest cell id. Vertices are visited
 // smallest id first and revisited when a cell of theirs changes, so the result depends on the
 // labels alone.
 //
