@@ -86,25 +86,32 @@ void print_row(const std::string& name, const char* tool, const Row& r, bool ful
   else std::printf(" - |\n");
 }
 
-int compare(const std::string& dir) {
-  std::printf("| input | tool | seconds | closed manifold | boundary edges | uninterpolated | "
-              "components | genus | Hausdorff / diagonal | recall |\n|---|---|---|---|---|---|---|---|---|---|\n");
+// f(model, truth) for each shared mesh found in `dir` (a missing one is skipped with a word).
+template <class F>
+void for_each_shared_mesh(const std::string& dir, F&& f) {
   for (const char* model : {"knot", "elephant", "fandisk", "triceratops"}) {
     const std::string path = dir + "/" + model + ".off";
     if (!std::filesystem::exists(path)) {
       std::fprintf(stderr, "ishape_bench_surface_3d: %s: missing, skipped\n", path.c_str());
       continue;
     }
-    const MeshData truth = read_mesh_file(path, true);
+    f(std::string(model), read_mesh_file(path, true));
+  }
+}
+
+int compare(const std::string& dir) {
+  std::printf("| input | tool | seconds | closed manifold | boundary edges | uninterpolated | "
+              "components | genus | Hausdorff / diagonal | recall |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for_each_shared_mesh(dir, [](const std::string& model, const MeshData& truth) {
     struct Case {
       std::string name;
       std::vector<Point3> points;
       bool full;
     };
     std::vector<Case> cases{{model, truth.vertices, true},
-                            {std::string(model) + " 10%", synth::vertex_variant(truth.vertices, 0.10, 0, 1), false},
-                            {std::string(model) + " 2%", synth::vertex_variant(truth.vertices, 0.02, 0, 1), false}};
-    if (std::string(model) == "knot")
+                            {model + " 10%", synth::vertex_variant(truth.vertices, 0.10, 0, 1), false},
+                            {model + " 2%", synth::vertex_variant(truth.vertices, 0.02, 0, 1), false}};
+    if (model == "knot")
       cases.push_back({"knot noise 0.5%", synth::vertex_variant(truth.vertices, 1, 0.005, 1), false});
     for (const Case& c : cases) {
       const PointSet set = canonicalize(c.points, 3);
@@ -112,7 +119,7 @@ int compare(const std::string& dir) {
       print_row(c.name, "CGAL AFSR", run_afsr(set, &truth), c.full);
       std::fflush(stdout);
     }
-  }
+  });
   return 0;
 }
 
@@ -189,13 +196,7 @@ int dense(const std::string& dir, const std::vector<std::size_t>& sizes, const s
   std::printf("| input | points | seed | tool | seconds | closed manifold | boundary edges | uninterpolated | "
               "components | genus (truth) | Hausdorff / diagonal |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   Tally ours, afsr;
-  for (const char* model : {"knot", "elephant", "fandisk", "triceratops"}) {
-    const std::string path = dir + "/" + model + ".off";
-    if (!std::filesystem::exists(path)) {
-      std::fprintf(stderr, "ishape_bench_surface_3d: %s: missing, skipped\n", path.c_str());
-      continue;
-    }
-    const MeshData truth = read_mesh_file(path, true);
+  for_each_shared_mesh(dir, [&](const std::string& model, const MeshData& truth) {
     const auto truth_genus = mesh_topology(truth).genus;
     for (std::size_t n : sizes)
       for (std::uint64_t seed : seeds) {
@@ -203,7 +204,7 @@ int dense(const std::string& dir, const std::vector<std::size_t>& sizes, const s
         for (int tool = 0; tool < 2; ++tool) {
           const Row r = tool == 0 ? run_ishape(set, &truth) : run_afsr(set, &truth);
           const auto& t = r.q.topology;
-          std::printf("| %s | %zu | %llu | %s | %.2f | %s | %zu | %zu | %zu | %s (%s) | %.4f |\n", model, n,
+          std::printf("| %s | %zu | %llu | %s | %.2f | %s | %zu | %zu | %zu | %s (%s) | %.4f |\n", model.c_str(), n,
                       static_cast<unsigned long long>(seed), tool == 0 ? "ishape" : "CGAL AFSR", r.seconds,
                       r.q.closed_manifold() ? "yes" : "no", t.boundary_edges, r.q.uninterpolated, t.components,
                       t.genus ? std::to_string(*t.genus).c_str() : "-",
@@ -212,7 +213,7 @@ int dense(const std::string& dir, const std::vector<std::size_t>& sizes, const s
           (tool == 0 ? ours : afsr).add(r, truth_genus.value_or(-1000));
         }
       }
-  }
+  });
   std::printf("\n| tool | inputs | closed manifold | and one component | and the truth's genus | uninterpolated <= 0.5%% | "
               "Hausdorff <= 1%% | seconds |\n|---|---|---|---|---|---|---|---|\n");
   ours.print("ishape");
