@@ -195,10 +195,6 @@ TEST(Surface3dQuality, SparseKnotKeepsItsHandle) {
   EXPECT_EQ(*t.genus, 1);
 }
 
-}  // namespace ishape
-
-namespace ishape {
-
 // A dense uniform sample, the easiest input: at one vertex the star repair had a small outside
 // pocket (whose filling buries a point) beside the large cells of the open space under the
 // elephant's belly, and filled those instead: a web 0.44 across, Hausdorff 8.8% of the diagonal.
