@@ -184,17 +184,23 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
 
 std::size_t reseat_tent_vertices(LabelState3d& s) {
   const FlatDt3& dt = *s.dt;
+  const VertexId n = dt.num_vertices();
   std::vector<std::array<VertexId, 2>> scratch;
   std::size_t reseated = 0;
   // Only a vertex on exactly three surface triangles can be a tent: counts up front, then kept
   // for the vertices of the cells each re-seat changes.
-  std::vector<std::uint32_t> on(dt.num_vertices(), 0);
+  std::vector<std::uint32_t> on(n, 0);
   for (TriangleId t : surface_triangles(s))
     for (VertexId v : dt.tri_v[t]) ++on[v];
-  for (VertexId v = 0; v < dt.num_vertices(); ++v) {
-    if (on[v] != 3) continue;
+  // A re-seat can make a tent of a vertex whose turn has passed (10^6 elephant samples: a spike
+  // 20 spacings long was left so): such vertices get another turn after the pass, in id order,
+  // until none is left. Each re-seat lowers the surface area, so this ends.
+  std::vector<std::uint8_t> again(n, 0);
+  VertexId turn = 0;  // vertices below it have had their turn in the current sweep
+  auto reseat = [&](VertexId v) {
+    if (on[v] != 3) return;
     const CellId tent = tent_cell(s, v);
-    if (tent == kNone) continue;
+    if (tent == kNone) return;
     // With the tent's cell on the other side, every cell around v has one label: expose v by
     // another move, and keep the one that lowers the surface area most (first in move order on
     // ties), if any does. The Euler characteristic and manifold vertices are kept as in exposing.
@@ -222,14 +228,27 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
       if (ok) best = gain, best_cells = move;
       return false;  // look at every move
     });
-    if (best_cells.empty()) continue;
+    if (best_cells.empty()) return;
     s.outside[tent] = here;
     for (CellId c : best_cells) s.outside[c] = !here;
     ++reseated;
     best_cells.push_back(tent);
     for (CellId c : best_cells)
-      for (VertexId w : dt.cell_v[c])
-        if (w != dt.infinite_vertex()) on[w] = surface_triangles_at(s, w);
+      for (VertexId w : dt.cell_v[c]) {
+        if (w == dt.infinite_vertex()) continue;
+        on[w] = surface_triangles_at(s, w);
+        if (w < turn && on[w] == 3) again[w] = 1;
+      }
+  };
+  for (turn = 0; turn < n; ++turn) reseat(turn);
+  for (bool more = true; more;) {
+    more = false;
+    std::vector<VertexId> late;
+    for (VertexId v = 0; v < n; ++v)
+      if (again[v]) late.push_back(v), again[v] = 0;
+    turn = n;  // every vertex has had its turn: any new tent waits for the next round
+    for (VertexId v : late) reseat(v);
+    for (VertexId v = 0; v < n && !more; ++v) more = again[v] != 0;
   }
   return reseated;
 }

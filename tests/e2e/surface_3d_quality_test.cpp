@@ -15,6 +15,9 @@
 #include "ishape/delaunay/flat_dt3.h"
 #include "ishape/io/read_mesh.h"
 #include "ishape/mesh/surface_quality.h"
+#include "ishape/recon3d/expose_vertices3d.h"
+#include "ishape/recon3d/extract_surface.h"
+#include "ishape/recon3d/label_state3d.h"
 #include "ishape/recon3d/reconstruct3d.h"
 #include "ishape/synth/surface_sample.h"
 #include "ishape/synth/vertex_variants.h"
@@ -217,6 +220,34 @@ TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
   EXPECT_TRUE(r.off_surface.empty());
   ASSERT_TRUE(q.truth.has_value());
   EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a bridge across the concavity";
+}
+
+// Re-seating a tent can make a tent of a vertex whose turn has passed (on 10^6 elephant samples
+// such a spike, 20 spacings long, was the whole Hausdorff distance: 0.0085 of the diagonal).
+// Those get another turn, so a second pass over the labels the stage leaves finds nothing to do.
+TEST(Surface3dQuality, ReseatingLeavesNoTentAnotherPassWouldMove) {
+  const std::string dir = test::shared_data_dir();
+  const std::string path = dir + "/3d/elephant.off";
+  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const PointSet set = canonicalize(synth::sample_surface(truth, 30000, 1, 0, 5), 3);
+  const FlatDt3 dt = delaunay_3d(set.points, 1);
+  Reconstruct3dOptions o;
+  o.stop_after = Stage3d::connecting;
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(dt, o, timer);
+  EXPECT_GT(r.reseated, 0u);
+  // The labels of that surface: its triangles as walls, the outside flooded from infinity.
+  std::vector<std::uint8_t> wall(dt.num_triangles(), 0);
+  for (std::array<VertexId, 3> f : r.faces) {
+    std::sort(f.begin(), f.end());
+    const TriangleId t = find_triangle(dt, f);
+    ASSERT_NE(t, kNone);
+    wall[t] = 1;
+  }
+  LabelState3d s{&dt, flood_outside(dt, wall)};
+  ASSERT_EQ(extract_surface(s).size(), r.faces.size());
+  EXPECT_EQ(reseat_tent_vertices(s), 0u);
 }
 
 }  // namespace ishape
