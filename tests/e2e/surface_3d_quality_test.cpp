@@ -198,16 +198,20 @@ TEST(Surface3dQuality, SparseKnotKeepsItsHandle) {
   EXPECT_EQ(*t.genus, 1);
 }
 
+// `n` points uniform by area on the mesh (as `ishape sample --seed`), in canonical order.
+static PointSet uniform_sample(const MeshData& mesh, std::size_t n, std::uint64_t seed) {
+  return canonicalize(synth::sample_surface(mesh, n, 1, 0, seed), 3);
+}
+
 // A dense uniform sample, the easiest input: at one vertex the star repair had a small outside
 // pocket (whose filling buries a point) beside the large cells of the open space under the
 // elephant's belly, and filled those instead: a web 0.44 across, Hausdorff 8.8% of the diagonal.
 // The pocket is filled now (star_repair3d.cpp).
 TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
-  const std::string dir = test::shared_data_dir();
-  const std::string path = dir + "/3d/elephant.off";
-  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const std::string path = test::shared_data_dir() + "/3d/elephant.off";
+  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
   const MeshData truth = read_mesh_file(path, true);
-  const PointSet set = canonicalize(synth::sample_surface(truth, 200000, 1, 0, 2), 3);
+  const PointSet set = uniform_sample(truth, 200000, 2);
   StageTimer timer;
   const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
   MeshData mesh;
@@ -226,12 +230,9 @@ TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
 // such a spike, 20 spacings long, was the whole Hausdorff distance: 0.0085 of the diagonal).
 // Those get another turn, so a second pass over the labels the stage leaves finds nothing to do.
 TEST(Surface3dQuality, ReseatingLeavesNoTentAnotherPassWouldMove) {
-  const std::string dir = test::shared_data_dir();
-  const std::string path = dir + "/3d/elephant.off";
-  if (dir.empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
-  const MeshData truth = read_mesh_file(path, true);
-  const PointSet set = canonicalize(synth::sample_surface(truth, 30000, 1, 0, 5), 3);
-  const FlatDt3 dt = delaunay_3d(set.points, 1);
+  const std::string path = test::shared_data_dir() + "/3d/elephant.off";
+  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const FlatDt3 dt = delaunay_3d(uniform_sample(read_mesh_file(path, true), 30000, 5).points, 1);
   Reconstruct3dOptions o;
   o.stop_after = Stage3d::connecting;
   StageTimer timer;
