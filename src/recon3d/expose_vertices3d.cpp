@@ -195,7 +195,7 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
   // A re-seat can make a tent of a vertex whose turn has passed (10^6 elephant samples: a spike
   // 20 spacings long was left so): such vertices get another turn after the pass, in id order,
   // until none is left. Each re-seat lowers the surface area, so this ends.
-  std::vector<std::uint8_t> again(n, 0);
+  std::vector<std::uint8_t> again(n, 0), moved(n, 0);  // moved: re-seated at least once
   VertexId turn = 0;  // vertices below it have had their turn in the current sweep
   auto reseat = [&](VertexId v) {
     if (on[v] != 3) return;
@@ -231,7 +231,8 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
     if (best_cells.empty()) return;
     s.outside[tent] = here;
     for (CellId c : best_cells) s.outside[c] = !here;
-    ++reseated;
+    reseated += !moved[v];
+    moved[v] = 1;
     best_cells.push_back(tent);
     for (CellId c : best_cells)
       for (VertexId w : dt.cell_v[c]) {

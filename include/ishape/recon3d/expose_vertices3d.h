@@ -19,7 +19,7 @@ std::size_t expose_buried_vertices(LabelState3d& s);
 // the point would leave the surface). The cell changes side and the point is exposed by another
 // move as above, the one that lowers the surface area most; nothing changes when none does.
 // Vertices in id order; one that a later re-seat makes a tent gets another turn after the pass
-// (in id order, until none is left). Returns the re-seats.
+// (in id order, until none is left). Returns the vertices re-seated.
 std::size_t reseat_tent_vertices(LabelState3d& s);
 
 }  // namespace ishape
