@@ -242,14 +242,12 @@ std::size_t reseat_tent_vertices(LabelState3d& s) {
       }
   };
   for (turn = 0; turn < n; ++turn) reseat(turn);
-  for (bool more = true; more;) {
-    more = false;
+  for (;;) {  // every vertex has had its turn: a new tent waits for the next round
     std::vector<VertexId> late;
     for (VertexId v = 0; v < n; ++v)
       if (again[v]) late.push_back(v), again[v] = 0;
-    turn = n;  // every vertex has had its turn: any new tent waits for the next round
+    if (late.empty()) break;
     for (VertexId v : late) reseat(v);
-    for (VertexId v = 0; v < n && !more; ++v) more = again[v] != 0;
   }
   return reseated;
 }
