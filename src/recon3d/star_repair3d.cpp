@@ -10,6 +10,10 @@ namespace ishape {
 
 namespace {
 constexpr int kMaxVisits = 20, kPatientVisits = 4;
+// An outside group whose longest facet is more than this many times the smallest outside
+// group's at the same vertex is open space (decisions-3d-surface.md, "Open space"): on dense
+// samples such groups were 22 to 180 times the pocket beside them.
+constexpr double kOpenSpaceRatio = 16;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
 // each group sorted.
@@ -105,7 +109,7 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     for (;;) {
       const auto groups = star_groups(s, v);
       if (groups.size() <= 2) break;
-      using Rank = std::tuple<bool, bool, bool, std::size_t, CellId>;  // lower is preferred
+      using Rank = std::tuple<bool, bool, bool, bool, std::size_t, CellId>;  // lower is preferred
       int best = -1;
       Rank best_rank{};
       // The outside groups of the smallest cells at v may bury a point: filling such a pocket
@@ -119,6 +123,11 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
         size_of[g] = longest_facet(dt, groups[g]);
         smallest = std::min(smallest, size_of[g]);
       }
+      // Between two outside groups, the open space beside a pocket is filled last, whatever the
+      // counts of their cells (3 cells 0.41 long against a pocket of 4 cells 0.0066 long).
+      double smallest_outside = std::numeric_limits<double>::infinity();
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        if (size_of[g] >= 0 && s.outside[groups[g][0]]) smallest_outside = std::min(smallest_outside, size_of[g]);
       for (int g = 0; g < int(groups.size()); ++g) {
         if (size_of[g] < 0) continue;
         // A vertex visited again and again is in a cycle with its neighbours: from then on,
@@ -127,8 +136,10 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
                             std::any_of(groups[g].begin(), groups[g].end(),
                                         [&](CellId c) { return flipped.count(c) != 0; });
         const bool pocket = s.outside[groups[g][0]] && size_of[g] == smallest;
+        const bool open_space =
+            s.outside[groups[g][0]] && size_of[g] > kOpenSpaceRatio * kOpenSpaceRatio * smallest_outside;
         const Rank rank{undoes, keep_points && !pocket && buries_a_point(groups[g]), !s.outside[groups[g][0]],
-                        groups[g].size(), groups[g][0]};
+                        open_space, groups[g].size(), groups[g][0]};
         if (best < 0 || rank < best_rank) best = g, best_rank = rank;
       }
       if (best < 0) break;

@@ -203,15 +203,13 @@ static PointSet uniform_sample(const MeshData& mesh, std::size_t n, std::uint64_
   return canonicalize(synth::sample_surface(mesh, n, 1, 0, seed), 3);
 }
 
-// A dense uniform sample, the easiest input: at one vertex the star repair had a small outside
-// pocket (whose filling buries a point) beside the large cells of the open space under the
-// elephant's belly, and filled those instead: a web 0.44 across, Hausdorff 8.8% of the diagonal.
-// The pocket is filled now (star_repair3d.cpp).
-TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
-  const std::string path = test::shared_data_dir() + "/3d/elephant.off";
+// A dense uniform sample of a shared mesh, the easiest input: one closed piece of the truth's
+// genus through every point, and no bridge across a concavity.
+void expect_dense_sample_not_bridged(const char* model, std::size_t n, std::uint64_t seed, long long genus) {
+  const std::string path = test::shared_data_dir() + "/3d/" + model + ".off";
   if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
   const MeshData truth = read_mesh_file(path, true);
-  const PointSet set = uniform_sample(truth, 200000, 2);
+  const PointSet set = uniform_sample(truth, n, seed);
   StageTimer timer;
   const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
   MeshData mesh;
@@ -220,10 +218,22 @@ TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) {
   const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
   EXPECT_TRUE(q.closed_manifold());
   EXPECT_EQ(q.topology.components, 1u);
-  EXPECT_EQ(q.topology.genus.value_or(-1), 3);
+  EXPECT_EQ(q.topology.genus.value_or(-1), genus);
   EXPECT_TRUE(r.off_surface.empty());
   ASSERT_TRUE(q.truth.has_value());
-  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a bridge across the concavity";
+  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << model << ": a bridge across a concavity";
+}
+
+// At one vertex the star repair had a small outside pocket (whose filling buries a point) beside
+// the large cells of the open space under the elephant's belly, and filled those instead: a web
+// 0.44 across, Hausdorff 8.8% of the diagonal. The pocket is filled now (star_repair3d.cpp).
+TEST(Surface3dQuality, DenseUniformSampleIsNotBridged) { expect_dense_sample_not_bridged("elephant", 200000, 2, 3); }
+
+// Two outside groups at a vertex, neither burying a point: the open space (4 cells, a facet 2.2
+// long) was filled before the pocket beside it (5 cells, 0.075), Hausdorff 5.4% of the diagonal.
+// Open space goes last now.
+TEST(Surface3dQuality, DenseUniformSampleFillsThePocketNotTheOpenSpace) {
+  expect_dense_sample_not_bridged("triceratops", 300000, 1, 0);
 }
 
 // Re-seating a tent can make a tent of a vertex whose turn has passed (on 10^6 elephant samples

@@ -25,7 +25,8 @@ struct StarRepair3d {
 // without surface, unless it is an outside group of the smallest cells at the vertex (its longest
 // facet no longer than any other group's: a pocket, filled rather than the open space beside it);
 // then outside groups before inside ones (filling keeps thin parts connected, carving cuts them),
-// then the fewest cells, then the smallest cell id. Vertices are visited
+// then, among outside groups, any but open space (a longest facet over 16 times the smallest
+// outside group's), then the fewest cells, then the smallest cell id. Vertices are visited
 // smallest id first and revisited when a cell of theirs changes, so the result depends on the
 // labels alone.
 //
