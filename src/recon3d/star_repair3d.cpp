@@ -114,20 +114,18 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
       Rank best_rank{};
       // The outside groups of the smallest cells at v may bury a point: filling such a pocket
       // beats filling the large cells of open space beside it, which would bridge a concavity
-      // (the buried point is exposed again after sculpturing).
+      // (the buried point is exposed again after sculpturing). And between two outside groups,
+      // the open space beside a pocket is filled last, whatever the counts of their cells (3
+      // cells 0.41 long against a pocket of 4 cells 0.0066 long).
       std::vector<double> size_of(groups.size(), -1);  // λ² of the group's longest facet, -1: infinite
-      double smallest = std::numeric_limits<double>::infinity();
+      double smallest = std::numeric_limits<double>::infinity(), smallest_outside = smallest;
       for (std::size_t g = 0; g < groups.size(); ++g) {
         if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
           continue;
         size_of[g] = longest_facet(dt, groups[g]);
         smallest = std::min(smallest, size_of[g]);
+        if (s.outside[groups[g][0]]) smallest_outside = std::min(smallest_outside, size_of[g]);
       }
-      // Between two outside groups, the open space beside a pocket is filled last, whatever the
-      // counts of their cells (3 cells 0.41 long against a pocket of 4 cells 0.0066 long).
-      double smallest_outside = std::numeric_limits<double>::infinity();
-      for (std::size_t g = 0; g < groups.size(); ++g)
-        if (size_of[g] >= 0 && s.outside[groups[g][0]]) smallest_outside = std::min(smallest_outside, size_of[g]);
       for (int g = 0; g < int(groups.size()); ++g) {
         if (size_of[g] < 0) continue;
         // A vertex visited again and again is in a cycle with its neighbours: from then on,
