@@ -9,7 +9,9 @@
 namespace ishape {
 
 namespace {
-constexpr int kMaxVisits = 20, kPatientVisits = 4;
+// After kPatientVisits visits a vertex avoids undoing earlier flips; until kOpenSpaceVisits it also
+// avoids filling open space to do so.
+constexpr int kMaxVisits = 20, kPatientVisits = 4, kOpenSpaceVisits = 8;
 // An outside group whose longest facet is more than this many times the smallest outside
 // group's at the same vertex is open space (decisions-3d-surface.md, "Open space"): on dense
 // samples such groups were 22 to 180 times the pocket beside them.
@@ -109,7 +111,7 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     for (;;) {
       const auto groups = star_groups(s, v);
       if (groups.size() <= 2) break;
-      using Rank = std::tuple<bool, bool, bool, bool, std::size_t, CellId>;  // lower is preferred
+      using Rank = std::tuple<bool, bool, bool, bool, bool, std::size_t, CellId>;  // lower is preferred
       int best = -1;
       Rank best_rank{};
       // The outside groups of the smallest cells at v may bury a point: filling such a pocket
@@ -129,15 +131,19 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
       for (int g = 0; g < int(groups.size()); ++g) {
         if (size_of[g] < 0) continue;
         // A vertex visited again and again is in a cycle with its neighbours: from then on,
-        // avoid undoing an earlier flip of this run.
-        const bool undoes = visits[v] > kPatientVisits &&
-                            std::any_of(groups[g].begin(), groups[g].end(),
-                                        [&](CellId c) { return flipped.count(c) != 0; });
+        // avoid undoing an earlier flip of this run. For a few more visits, not by filling open
+        // space, though: there every other group often undoes one, and the fill bridged a
+        // concavity or made a handle, while the neighbours' next choices usually end the cycle
+        // (decisions-3d-surface.md, "Cycles").
+        const bool cycle = visits[v] > kPatientVisits;
+        const bool undoes = cycle && std::any_of(groups[g].begin(), groups[g].end(),
+                                                 [&](CellId c) { return flipped.count(c) != 0; });
         const bool pocket = s.outside[groups[g][0]] && size_of[g] == smallest;
         const bool open_space =
             s.outside[groups[g][0]] && size_of[g] > kOpenSpaceRatio * kOpenSpaceRatio * smallest_outside;
-        const Rank rank{undoes, keep_points && !pocket && buries_a_point(groups[g]), !s.outside[groups[g][0]],
-                        open_space, groups[g].size(), groups[g][0]};
+        const bool wait = cycle && visits[v] <= kOpenSpaceVisits && open_space;
+        const Rank rank{wait, undoes, keep_points && !pocket && buries_a_point(groups[g]),
+                        !s.outside[groups[g][0]], open_space, groups[g].size(), groups[g][0]};
         if (best < 0 || rank < best_rank) best = g, best_rank = rank;
       }
       if (best < 0) break;

@@ -236,6 +236,14 @@ TEST(Surface3dQuality, DenseUniformSampleFillsThePocketNotTheOpenSpace) {
   expect_dense_sample_not_bridged("triceratops", 300000, 1, 0);
 }
 
+// Vertices that undo each other's flips: after four visits the star repair avoids undoing one,
+// and at two vertices here only the open space was left (10 cells with a facet 3.1 long beside
+// groups 0.1 long that undid earlier flips; 28 cells, 0.92, beside 0.04). Filling it made a
+// handle: genus 1, Hausdorff 0.0064. In a cycle, open space now goes last.
+TEST(Surface3dQuality, DenseUniformSampleBreaksCyclesWithoutFillingOpenSpace) {
+  expect_dense_sample_not_bridged("triceratops", 500000, 2, 0);
+}
+
 // Re-seating a tent can make a tent of a vertex whose turn has passed (on 10^6 elephant samples
 // such a spike, 20 spacings long, was the whole Hausdorff distance: 0.0085 of the diagonal).
 // Those get another turn, so a second pass over the labels the stage leaves finds nothing to do.
