@@ -1,6 +1,9 @@
 #include "ishape/recon3d/expose_vertices3d.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
 
 #include "ishape/recon3d/extract_surface.h"
 #include "ishape/recon3d/geometry3d.h"
@@ -131,6 +134,84 @@ CellId tent_cell(const LabelState3d& s, VertexId v) {
   }
   return kNone;
 }
+
+// Whether a finite cell is flat to rounding. Points sampled on one plane (a CAD model's flat side,
+// or one triangle of a mesh) lie on it only up to the rounding of their coordinates, and the
+// cells among them are as high as that: they bound no volume, and giving them the other label
+// moves the surface by no more than the rounding. |det| / L² is the height over the largest facet
+// up to a constant; below 1e-12 of the coordinates' magnitude it is a few thousand rounding units
+// (fandisk's flat sides: about 1e-17 against 5e-13; its other cells near there 1e-8 and up).
+bool flat_cell(const FlatDt3& dt, CellId c) {
+  using geom::operator-;
+  const auto& v = dt.cell_v[c];
+  const Point3 &a = dt.points[v[0]], &b = dt.points[v[1]], &p = dt.points[v[2]], &d = dt.points[v[3]];
+  const double det = std::abs(geom::dot(geom::cross(b - a, p - a), d - a));
+  double longest2 = 0, magnitude = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Point3& q = dt.points[v[i]];
+    magnitude = std::max({magnitude, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    for (int j = i + 1; j < 4; ++j) longest2 = std::max(longest2, geom::dot(q - dt.points[v[j]], q - dt.points[v[j]]));
+  }
+  return det < 1e-12 * magnitude * longest2;
+}
+
+// The flat layers of a labelling: flat cells of one label joined through their facets. Only
+// layers of at most kFlatLayerCells are found: on dense samples of meshes a layer at a point off
+// the surface has 1-15 cells, and the few larger ones (hundreds, on the knot) were never a legal
+// move.
+constexpr std::size_t kFlatLayerCells = 64;
+struct FlatLayers {
+  const LabelState3d& s;
+  std::vector<std::uint8_t> flat;  // per cell
+  std::vector<std::uint32_t> stamp;  // per cell: the search that met it last
+  std::uint32_t searches = 0;
+
+  explicit FlatLayers(const LabelState3d& state) : s(state), flat(state.dt->num_cells()), stamp(flat.size(), 0) {
+    const FlatDt3& dt = *s.dt;
+    parallel_for_range(dt.num_cells(), [&](std::size_t c) {
+      flat[c] = !dt.is_infinite(CellId(c)) && flat_cell(dt, CellId(c));
+    });
+  }
+  // The layer of `seed`, ascending, if it has at most kFlatLayerCells cells; otherwise none. Every
+  // cell met is stamped with the number of this search.
+  std::vector<CellId> of(CellId seed) {
+    const std::uint32_t search = next();
+    const std::uint8_t label = s.outside[seed];
+    auto in_layer = [&](CellId c) { return flat[c] && s.outside[c] == label; };
+    if (!in_layer(seed)) return {};
+    std::vector<CellId> layer{seed};
+    stamp[seed] = search;
+    for (std::size_t k = 0; k < layer.size() && layer.size() <= kFlatLayerCells; ++k)
+      for (CellId d : s.dt->cell_n[layer[k]])
+        if (stamp[d] != search && in_layer(d)) stamp[d] = search, layer.push_back(d);
+    if (layer.size() > kFlatLayerCells) return {};
+    std::sort(layer.begin(), layer.end());
+    return layer;
+  }
+  // The layers at v (of the cells around v, all labelled `here`), as one move, if they touch the
+  // other label and have at most kFlatLayerCells cells together.
+  std::vector<CellId> at(VertexId v, std::uint8_t here) {
+    std::vector<CellId> move;
+    const std::uint32_t first = searches + 1;
+    for (CellId c : s.dt->cells_around(v)) {
+      if (!flat[c] || met_since(c, first)) continue;  // in a layer met already
+      const std::vector<CellId> layer = of(c);
+      if (layer.empty()) return {};  // too large
+      move.insert(move.end(), layer.begin(), layer.end());
+      if (move.size() > kFlatLayerCells) return {};
+    }
+    std::sort(move.begin(), move.end());
+    if (std::none_of(move.begin(), move.end(), [&](CellId c) { return touches(s, c, !here); })) return {};
+    return move;
+  }
+  // Whether a search numbered `first` or later met c. (After the numbers wrap around, never:
+  // searches are repeated, not skipped.)
+  bool met_since(CellId c, std::uint32_t first) const { return stamp[c] >= first && stamp[c] <= searches; }
+  std::uint32_t next() {
+    if (searches == std::numeric_limits<std::uint32_t>::max()) std::fill(stamp.begin(), stamp.end(), 0), searches = 0;
+    return ++searches;
+  }
+};
 }  // namespace
 
 std::size_t expose_buried_vertices(LabelState3d& s) {
@@ -148,7 +229,11 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
   auto mark = [&](VertexId v) {
     if (v != inf) stale[v] = 1;
   };
+  std::optional<FlatLayers> layers;  // only when some point is off the surface
+  if (!off.empty()) layers.emplace(s);
+  std::vector<CellId> seeds;
   auto changed = [&](const std::vector<CellId>& cells) {
+    seeds.clear();
     for (CellId c : cells)
       for (VertexId w : dt.cell_v[c]) {
         if (w == inf) continue;
@@ -158,8 +243,17 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
             const CellId e = dt.cell_n[d][i];
             for (VertexId u : dt.cell_v[e]) mark(u);
           }
+          if (layers->flat[d]) seeds.push_back(d);
         }
       }
+    // A flat layer reaches beyond a point's star, and its move reads the cells at its own
+    // vertices: a layer with a cell at a vertex of the changed cells may have changed, and so
+    // may the points under it.
+    const std::uint32_t first = layers->searches + 1;
+    for (CellId d : seeds)
+      if (!layers->met_since(d, first))
+        for (CellId e : layers->of(d))
+          for (VertexId u : dt.cell_v[e]) mark(u);
   };
   for (bool again = true; again;) {
     again = false;
@@ -170,6 +264,16 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
       // All cells around v have one label: buried (inside) or floating (outside). The cells to
       // move take the other label.
       const std::uint8_t here = s.outside[dt.cells_around(v)[0]];
+      // First the flat cells at v, which change the surface by no more than the rounding: on a
+      // flat side sampled exactly, a point just below the plane lies under them, and the other
+      // moves reach across the solid (a needle 0.08-0.23 long on dense fandisk samples).
+      if (const std::vector<CellId> layer = layers->at(v, here);
+          !layer.empty() && try_expose(s, v, layer, !here, scratch)) {
+        moved += layer.size();
+        changed(layer);
+        again = true;
+        continue;
+      }
       const bool done = for_each_exposing_move(s, v, here, kNone, [&](const std::vector<CellId>& cells) {
         if (!try_expose(s, v, cells, !here, scratch)) return false;
         moved += cells.size();

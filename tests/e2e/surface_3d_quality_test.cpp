@@ -244,6 +244,11 @@ TEST(Surface3dQuality, DenseUniformSampleBreaksCyclesWithoutFillingOpenSpace) {
   expect_dense_sample_not_bridged("triceratops", 500000, 2, 0);
 }
 
+// Fandisk's flat sides are sampled exactly, up to rounding: a point a rounding step below the top
+// side lay under flat inside cells, and the only legal move that exposed it reached the face
+// below, a needle 0.08 long (Hausdorff 0.0221). It comes up through the flat cells now.
+TEST(Surface3dQuality, DenseSampleOfFlatSidesHasNoNeedles) { expect_dense_sample_not_bridged("fandisk", 300000, 2, 0); }
+
 // Re-seating a tent can make a tent of a vertex whose turn has passed (on 10^6 elephant samples
 // such a spike, 20 spacings long, was the whole Hausdorff distance: 0.0085 of the diagonal).
 // Those get another turn, so a second pass over the labels the stage leaves finds nothing to do.

@@ -383,6 +383,41 @@ TEST(Recon3dStages, ExposingBuriedShellsLeavesNothingForAnotherFullPass) {
   EXPECT_EQ(expose_buried_vertices(s), 0u);
 }
 
+// Two plates of points, each flat only up to rounding (heights of one unit in the last place), so
+// the cells among a plate's points are flat; all finite cells inside. A point a rounding step below
+// the top plate is buried under flat cells, and the cells beside them reach the other plate. It
+// must come up through the flat cells, onto triangles of its own plate, not on a needle to the
+// other plate.
+TEST(Recon3dStages, PointUnderAFlatLayerComesUpThroughIt) {
+  std::vector<Point3> p;
+  std::uint64_t seed = 41;
+  const int N = 6;  // 36 points a plate: its flat cells stay within one layer move
+  const double ulp = std::ldexp(1.0, -52);
+  for (const double z : {0.0, 1.0})
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        const double x = i + 0.3 * synth::uniform01(seed), y = j + 0.3 * synth::uniform01(seed);
+        const int step = int(synth::uniform01(seed) * 3) - 1;  // -1, 0 or 1 unit below or above
+        p.push_back({x / N, y / N, z + step * (z == 0 ? 1e-17 : ulp)});
+      }
+  const FlatDt3 dt = triangulate(p);
+  LabelState3d s = all_finite_inside(dt);
+  const std::vector<VertexId> buried = vertices_off_surface(s);
+  ASSERT_GE(buried.size(), 20u);  // the points of a plate below its hull (or above, the bottom)
+  EXPECT_GT(expose_buried_vertices(s), 0u);
+  EXPECT_EQ(count_status(s, FanStatus::none), 0u);
+  EXPECT_EQ(count_status(s, FanStatus::non_manifold), 0u);
+  std::size_t faces_at_buried = 0;
+  for (const auto& f : extract_surface(s))
+    for (VertexId v : f) {
+      if (!std::binary_search(buried.begin(), buried.end(), v)) continue;
+      ++faces_at_buried;
+      for (VertexId w : f) EXPECT_EQ(dt.points[w].z > 0.5, dt.points[v].z > 0.5) << "a needle from " << v;
+    }
+  EXPECT_GE(faces_at_buried, 3 * buried.size());
+  EXPECT_EQ(expose_buried_vertices(s), 0u);  // the passes skipped no point a layer move could raise
+}
+
 TEST(Recon3dStages, EvenlySpacedPointsOnASphereGiveTheirHull) {
   std::vector<Point3> p;  // a Fibonacci lattice: even spacing, all points in convex position
   const int n = 300;
