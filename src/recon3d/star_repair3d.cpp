@@ -133,8 +133,8 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
         // A vertex visited again and again is in a cycle with its neighbours: from then on,
         // avoid undoing an earlier flip of this run. For a few more visits, not by filling open
         // space, though: there every other group often undoes one, and the fill bridged a
-        // concavity or made a handle, while the neighbours' next choices usually end the cycle
-        // (decisions-3d-surface.md, "Cycles").
+        // concavity or made a handle, while the neighbours' next choices often end the cycle
+        // (decisions-3d-surface.md, "Open space in a cycle").
         const bool cycle = visits[v] > kPatientVisits;
         const bool undoes = cycle && std::any_of(groups[g].begin(), groups[g].end(),
                                                  [&](CellId c) { return flipped.count(c) != 0; });

@@ -415,7 +415,7 @@ TEST(Recon3dStages, PointUnderAFlatLayerComesUpThroughIt) {
       for (VertexId w : f) EXPECT_EQ(dt.points[w].z > 0.5, dt.points[v].z > 0.5) << "a needle from " << v;
     }
   EXPECT_GE(faces_at_buried, 3 * buried.size());
-  EXPECT_EQ(expose_buried_vertices(s), 0u);  // the passes skipped no point a layer move could raise
+  EXPECT_EQ(expose_buried_vertices(s), 0u);  // and a second full pass finds nothing left
 }
 
 TEST(Recon3dStages, EvenlySpacedPointsOnASphereGiveTheirHull) {
