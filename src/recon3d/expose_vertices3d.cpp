@@ -162,22 +162,22 @@ bool flat_cell(const FlatDt3& dt, CellId c) {
 constexpr std::size_t kFlatLayerCells = 64;
 struct FlatLayers {
   const LabelState3d& s;
-  std::vector<std::uint8_t> flat;  // per cell
+  std::vector<std::uint8_t> known;  // per cell: 0 not yet asked, 1 flat, 2 not flat
   std::vector<std::uint32_t> stamp;  // per cell: the search that met it last
   std::uint32_t searches = 0;
 
-  explicit FlatLayers(const LabelState3d& state) : s(state), flat(state.dt->num_cells()), stamp(flat.size(), 0) {
-    const FlatDt3& dt = *s.dt;
-    parallel_for_range(dt.num_cells(), [&](std::size_t c) {
-      flat[c] = !dt.is_infinite(CellId(c)) && flat_cell(dt, CellId(c));
-    });
+  explicit FlatLayers(const LabelState3d& state) : s(state), known(state.dt->num_cells(), 0), stamp(known.size(), 0) {}
+  // Asked of a few cells around the points off the surface only, so decided when first asked.
+  bool flat(CellId c) {
+    if (known[c] == 0) known[c] = !s.dt->is_infinite(c) && flat_cell(*s.dt, c) ? 1 : 2;
+    return known[c] == 1;
   }
   // The layer of `seed`, ascending, if it has at most kFlatLayerCells cells; otherwise none. Every
   // cell met is stamped with the number of this search.
   std::vector<CellId> of(CellId seed) {
     const std::uint32_t search = next();
     const std::uint8_t label = s.outside[seed];
-    auto in_layer = [&](CellId c) { return flat[c] && s.outside[c] == label; };
+    auto in_layer = [&](CellId c) { return s.outside[c] == label && flat(c); };
     if (!in_layer(seed)) return {};
     std::vector<CellId> layer{seed};
     stamp[seed] = search;
@@ -194,7 +194,7 @@ struct FlatLayers {
     std::vector<CellId> move;
     const std::uint32_t first = searches + 1;
     for (CellId c : s.dt->cells_around(v)) {
-      if (!flat[c] || met_since(c, first)) continue;  // in a layer met already
+      if (!flat(c) || met_since(c, first)) continue;  // in a layer met already
       const std::vector<CellId> layer = of(c);
       if (layer.empty()) return {};  // too large
       move.insert(move.end(), layer.begin(), layer.end());
@@ -243,7 +243,7 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
             const CellId e = dt.cell_n[d][i];
             for (VertexId u : dt.cell_v[e]) mark(u);
           }
-          if (layers->flat[d]) seeds.push_back(d);
+          if (layers->flat(d)) seeds.push_back(d);
         }
       }
     // A flat layer reaches beyond a point's star, and its move reads the cells at its own
