@@ -141,6 +141,7 @@ CellId tent_cell(const LabelState3d& s, VertexId v) {
 // moves the surface by no more than the rounding. |det| / L² is the height over the largest facet
 // up to a constant; below 1e-12 of the coordinates' magnitude it is a few thousand rounding units
 // (fandisk's flat sides: about 1e-17 against 5e-13; its other cells near there 1e-8 and up).
+// Only which move is tried first depends on it; whether a move is made stays combinatorial.
 bool flat_cell(const FlatDt3& dt, CellId c) {
   using geom::operator-;
   const auto& v = dt.cell_v[c];

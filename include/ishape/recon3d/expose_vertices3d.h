@@ -7,9 +7,11 @@
 namespace ishape {
 
 // Brings sample points on no surface triangle back onto the surface. Such a point has cells of one
-// label around it: buried (inside) or floating (outside). One cell of its star next to the other
-// label, or such a cell behind one of the star, changes label when that makes the point and every
-// vertex of the changed cells manifold (infinite cells never change).
+// label around it: buried (inside) or floating (outside). First the flat cells at it (flat to
+// rounding, as on a plane sampled exactly) with the flat cells of their label joined to them, if
+// they touch the other label; else one cell of its star next to the other label, or such a cell
+// behind one of the star. A move is made when it makes the point and every vertex of the changed
+// cells manifold and keeps the Euler characteristic (infinite cells never change).
 // Vertices in id order, cells in id order, passes repeat while one exposes a point. Returns the
 // cells moved.
 std::size_t expose_buried_vertices(LabelState3d& s);

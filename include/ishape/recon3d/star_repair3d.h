@@ -26,9 +26,10 @@ struct StarRepair3d {
 // facet no longer than any other group's: a pocket, filled rather than the open space beside it);
 // then outside groups before inside ones (filling keeps thin parts connected, carving cuts them),
 // then, among outside groups, any but open space (a longest facet over 16 times the smallest
-// outside group's), then the fewest cells, then the smallest cell id. Vertices are visited
-// smallest id first and revisited when a cell of theirs changes, so the result depends on the
-// labels alone.
+// outside group's), then the fewest cells, then the smallest cell id. A vertex visited more than
+// 4 times is in a cycle: groups that undo an earlier flip of the run then come after all others,
+// whatever the criteria above, and up to its 8th visit open space comes after those. Vertices are visited smallest id first and
+// revisited when a cell of theirs changes, so the result depends on the labels alone.
 //
 // `seeds`: visit only these vertices (and those of the cells that change), instead of all.
 StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points,
