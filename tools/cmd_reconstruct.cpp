@@ -105,6 +105,7 @@ int run_reconstruct_3d(const ReconstructOptions& o, const PointSet& points, Stag
                           {"group_flips", r.repair.group_flips},
                           {"cells_to_outside", r.repair.cells_to_outside},
                           {"cells_to_inside", r.repair.cells_to_inside},
+                          {"vertices_deferred", r.repair.vertices_deferred},
                           {"vertices_given_up", r.repair.vertices_given_up}};
     rep["non_manifold_vertices_before_inflating"] = r.inflation.non_manifold_before;
     rep["inflating_moves"] = r.inflation.moves;

@@ -16,6 +16,10 @@ constexpr int kMaxVisits = 20, kPatientVisits = 4, kOpenSpaceVisits = 8;
 // group's at the same vertex is open space (decisions-3d-surface.md, "Open space"): on dense
 // samples such groups were 22 to 180 times the pocket beside them.
 constexpr double kOpenSpaceRatio = 16;
+// A carve whose group's longest facet is more than this many times the vertex's distance to its
+// nearest neighbour reaches deep into the solid, far beyond the sampling at the vertex
+// (decisions-3d-surface.md, "Deep carves in a cycle": 20 to 290 times on dense samples).
+constexpr double kDeepCarveRatio = 16;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
 // each group sorted.
@@ -51,6 +55,19 @@ std::vector<std::vector<CellId>> star_groups(const LabelState3d& s, VertexId v) 
   }
   return groups;
 }
+// Squared distance from v to the nearest vertex of its star.
+double nearest_neighbour2(const FlatDt3& dt, VertexId v) {
+  double nearest = std::numeric_limits<double>::infinity();
+  const Point3& p = dt.points[v];
+  for (CellId c : dt.cells_around(v))
+    for (VertexId w : dt.cell_v[c]) {
+      if (w == v || w == dt.infinite_vertex()) continue;
+      const Point3& q = dt.points[w];
+      const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
+      nearest = std::min(nearest, dx * dx + dy * dy + dz * dz);
+    }
+  return nearest;
+}
 // λ² of the longest facet of the cells (finite cells only).
 double longest_facet(const FlatDt3& dt, const std::vector<CellId>& cells) {
   double longest = 0;
@@ -64,6 +81,7 @@ StarRepair3d& StarRepair3d::operator+=(const StarRepair3d& o) {
   group_flips += o.group_flips;
   cells_to_outside += o.cells_to_outside;
   cells_to_inside += o.cells_to_inside;
+  vertices_deferred += o.vertices_deferred;
   vertices_given_up = o.vertices_given_up;  // what the last pass left
   given_up = o.given_up;
   changed.insert(changed.end(), o.changed.begin(), o.changed.end());
@@ -99,9 +117,14 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
   };
   std::map<VertexId, int> visits;  // sparse: a local repair touches few vertices
   std::set<CellId> flipped;
-  while (!work.empty()) {
-    const VertexId v = *work.begin();
-    work.erase(work.begin());
+  // Vertices of a cycle whose next move is a deep carve wait here until the work is done; their
+  // neighbours' moves often end the cycle (decisions-3d-surface.md, "Deep carves in a cycle").
+  std::set<VertexId> deferred;
+  while (!work.empty() || !deferred.empty()) {
+    const bool late = work.empty();  // a deferred vertex's turn: the cycle rule decides alone
+    std::set<VertexId>& from = late ? deferred : work;
+    const VertexId v = *from.begin();
+    from.erase(from.begin());
     if (++visits[v] > kMaxVisits) {
       ++r.vertices_given_up;
       r.given_up.push_back(v);
@@ -147,6 +170,11 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
         if (best < 0 || rank < best_rank) best = g, best_rank = rank;
       }
       if (best < 0) break;
+      if (!late && visits[v] > kPatientVisits && !s.outside[groups[best][0]] &&
+          size_of[best] > kDeepCarveRatio * kDeepCarveRatio * nearest_neighbour2(dt, v)) {
+        r.vertices_deferred += deferred.insert(v).second;
+        break;
+      }
       flip(groups[best]);
       flipped.insert(groups[best].begin(), groups[best].end());
       ++r.group_flips;

@@ -244,6 +244,14 @@ TEST(Surface3dQuality, DenseUniformSampleBreaksCyclesWithoutFillingOpenSpace) {
   expect_dense_sample_not_bridged("triceratops", 500000, 2, 0);
 }
 
+// Two vertices in a cycle, each undoing the other's flip, until one carved a group reaching deep
+// into the solid (39 cells with a facet 0.046 long, 20 times the vertex's distance to its
+// nearest neighbour): a tunnel, genus 2 and Hausdorff 0.034. Such a carve now waits until the rest of the
+// repair is done, and the neighbour's next move ends the cycle.
+TEST(Surface3dQuality, DenseUniformSampleDefersDeepCarvesInACycle) {
+  expect_dense_sample_not_bridged("knot", 300000, 2, 1);
+}
+
 // Fandisk's flat sides are sampled exactly, up to rounding: a point a rounding step below the top
 // side lay under flat inside cells, and the only legal move that exposed it reached the face
 // below, a needle 0.08 long (Hausdorff 0.0221). It comes up through the flat cells now.

@@ -12,6 +12,7 @@ struct StarRepair3d {
   std::size_t non_manifold_before = 0;
   std::size_t group_flips = 0;
   std::size_t cells_to_outside = 0, cells_to_inside = 0;
+  std::size_t vertices_deferred = 0;  // in a cycle, their deep carve put off until the rest is done
   std::size_t vertices_given_up = 0;  // still non-manifold after kMaxVisits visits
   std::vector<VertexId> given_up;     // those vertices (of the last pass)
   std::vector<CellId> changed;        // cells whose label changed, in order (may repeat)
@@ -28,8 +29,11 @@ struct StarRepair3d {
 // then, among outside groups, any but open space (a longest facet over 16 times the smallest
 // outside group's), then the fewest cells, then the smallest cell id. A vertex visited more than
 // 4 times is in a cycle: groups that undo an earlier flip of the run then come after all others,
-// whatever the criteria above, and up to its 8th visit open space comes after those. Vertices are visited smallest id first and
-// revisited when a cell of theirs changes, so the result depends on the labels alone.
+// whatever the criteria above, and up to its 8th visit open space comes after those; and when its
+// choice is then a carve deep into the solid (a longest facet over 16 times its distance to its
+// nearest neighbour), it waits until no other vertex needs a visit, and the cycle rule decides
+// alone at that visit. Vertices are visited smallest id first and revisited when a cell of
+// theirs changes, so the result depends on the labels alone.
 //
 // `seeds`: visit only these vertices (and those of the cells that change), instead of all.
 StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points,
