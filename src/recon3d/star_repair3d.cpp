@@ -18,7 +18,7 @@ constexpr int kMaxVisits = 20, kPatientVisits = 4, kOpenSpaceVisits = 8;
 constexpr double kOpenSpaceRatio = 16;
 // A carve whose group's longest facet is more than this many times the vertex's distance to its
 // nearest neighbour reaches deep into the solid, far beyond the sampling at the vertex
-// (decisions-3d-surface.md, "Deep carves in a cycle": 20 to 290 times on dense samples).
+// (decisions-3d-surface.md, "Deep carves in a cycle": 16 to 293 times on dense samples).
 constexpr double kDeepCarveRatio = 16;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
