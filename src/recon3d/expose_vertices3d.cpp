@@ -115,6 +115,16 @@ double area_part(const LabelState3d& s, const std::vector<CellId>& cells) {
   return area;
 }
 
+// λ² of the longest surface triangle among the facets of `cells`.
+double longest_surface_facet(const LabelState3d& s, const std::vector<CellId>& cells) {
+  const FlatDt3& dt = *s.dt;
+  double longest = 0;
+  for (CellId c : cells)
+    for (TriangleId t : dt.cell_t[c])
+      if (t != kNone && s.on_surface(t)) longest = std::max(longest, dt.tri_len2[t]);
+  return longest;
+}
+
 // Surface triangles at v.
 std::uint32_t surface_triangles_at(const LabelState3d& s, VertexId v) {
   std::uint32_t on = 0;
@@ -275,13 +285,29 @@ std::size_t expose_buried_vertices(LabelState3d& s) {
         again = true;
         continue;
       }
-      const bool done = for_each_exposing_move(s, v, here, kNone, [&](const std::vector<CellId>& cells) {
-        if (!try_expose(s, v, cells, !here, scratch)) return false;
-        moved += cells.size();
-        changed(cells);
-        return true;
+      // Else, for a floating point, the first legal move; for a buried one, the legal move whose
+      // surface triangles among its cells' facets are the shortest (the first on ties): under a
+      // web of long cells the first legal carve in cell order reached across the solid
+      // (decisions-3d-surface.md, "Which move exposes a buried point"). The length first
+      // (cheap); the legality only of a move that would be the best so far.
+      const bool first_legal = here != 0;
+      double best = std::numeric_limits<double>::infinity();
+      std::vector<CellId> best_cells;
+      for_each_exposing_move(s, v, here, kNone, [&](const std::vector<CellId>& cells) {
+        for (CellId c : cells) s.outside[c] = !here;
+        const double longest = first_legal ? 0 : longest_surface_facet(s, cells);
+        for (CellId c : cells) s.outside[c] = here;
+        if (longest < best && try_expose(s, v, cells, !here, scratch)) {
+          best = longest, best_cells = cells;
+          for (CellId c : cells) s.outside[c] = here;  // tried; made below if it stays the best
+        }
+        return first_legal && !best_cells.empty();  // else look at every move
       });
-      again = again || done;
+      if (best_cells.empty()) continue;
+      for (CellId c : best_cells) s.outside[c] = !here;
+      moved += best_cells.size();
+      changed(best_cells);
+      again = true;
     }
   }
   return moved;

@@ -252,6 +252,28 @@ TEST(Surface3dQuality, DenseUniformSampleDefersDeepCarvesInACycle) {
   expect_dense_sample_not_bridged("knot", 300000, 2, 1);
 }
 
+// Along a crease of fandisk, three nearly collinear points give BC0 a web of chords 0.07 long
+// over points of the side, which the cover leaves buried. The first legal move in cell order
+// exposed them across the solid, under the fillet beside the side (faces 0.056 long, Hausdorff
+// 0.0122); the legal move with the shortest surface triangles exposes them through the web.
+TEST(Surface3dQuality, PointsUnderAWebComeUpThroughIt) {
+  const std::string path = test::shared_data_dir() + "/3d/fandisk.off";
+  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const PointSet set = uniform_sample(truth, 100000, 1);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
+  MeshData mesh;
+  mesh.vertices = set.points;
+  mesh.triangles = r.faces;
+  const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
+  EXPECT_TRUE(q.closed_manifold());
+  EXPECT_EQ(q.topology.components, 1u);
+  EXPECT_EQ(q.topology.genus.value_or(-1), 0);
+  ASSERT_TRUE(q.truth.has_value());
+  EXPECT_LE(q.truth->hausdorff_relative, 0.01) << "points exposed across the solid";
+}
+
 // Fandisk's flat sides are sampled exactly, up to rounding: a point a rounding step below the top
 // side lay under flat inside cells, and the only legal move that exposed it reached the face
 // below, a needle 0.08 long (Hausdorff 0.0221). It comes up through the flat cells now.

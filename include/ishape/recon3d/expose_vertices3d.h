@@ -10,8 +10,11 @@ namespace ishape {
 // label around it: buried (inside) or floating (outside). First the flat cells at it (flat to
 // rounding, as on a plane sampled exactly) with the flat cells of their label joined to them, if
 // they touch the other label; else one cell of its star next to the other label, or such a cell
-// behind one of the star. A move is made when it makes the point and every vertex of the changed
-// cells manifold and keeps the Euler characteristic (infinite cells never change).
+// behind one of the star, single cells first, in cell order: for a floating point the first of
+// these that is legal, for a buried one the legal one whose surface triangles among its cells'
+// facets are the shortest (the first on ties). A move is legal when it makes the point and every
+// vertex of the changed cells manifold and keeps the Euler characteristic (infinite cells never
+// change).
 // Vertices in id order, cells in id order, passes repeat while one exposes a point. Returns the
 // cells moved.
 std::size_t expose_buried_vertices(LabelState3d& s);
