@@ -20,6 +20,11 @@ constexpr double kOpenSpaceRatio = 16;
 // nearest neighbour reaches deep into the solid, far beyond the sampling at the vertex
 // (decisions-3d-surface.md, "Deep carves in a cycle": 16 to 293 times on dense samples).
 constexpr double kDeepCarveRatio = 16;
+// A cycle is broken at a neighbour instead when the neighbour's way out is more than this many
+// times shorter (longest facet) than the vertex's choice (decisions-3d-surface.md, "Breaking a
+// cycle where it costs less": with factor 1, ways out 1.0-2.6 times shorter on a sparse CAD
+// model turned into worse surfaces).
+constexpr double kCheaperWayOut = 3;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
 // each group sorted.
@@ -117,6 +122,84 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
   };
   std::map<VertexId, int> visits;  // sparse: a local repair touches few vertices
   std::set<CellId> flipped;
+  struct Choice {
+    std::vector<std::vector<CellId>> groups;  // at the vertex, as star_groups
+    std::vector<double> size_of;              // λ² of each group's longest facet, -1: infinite
+    int best = -1;                            // the group to change, -1: none
+  };
+  auto undoes = [&](const std::vector<CellId>& g) {
+    return std::any_of(g.begin(), g.end(), [&](CellId c) { return flipped.count(c) != 0; });
+  };
+  // The group x would change, by the order above (`cycle`: with the cycle rule), never one with a
+  // cell of `avoid`.
+  auto choose = [&](VertexId x, bool cycle, const std::vector<CellId>* avoid) {
+    Choice choice;
+    choice.groups = star_groups(s, x);
+    const auto& groups = choice.groups;
+    if (groups.size() <= 2) return choice;
+    // The outside groups of the smallest cells at x may bury a point: filling such a pocket
+    // beats filling the large cells of open space beside it, which would bridge a concavity
+    // (the buried point is exposed again after sculpturing). And between two outside groups,
+    // the open space beside a pocket is filled last, whatever the counts of their cells (3
+    // cells 0.41 long against a pocket of 4 cells 0.0066 long).
+    auto& size_of = choice.size_of;  // λ² of the group's longest facet, -1: infinite
+    size_of.assign(groups.size(), -1);
+    double smallest = std::numeric_limits<double>::infinity(), smallest_outside = smallest;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
+        continue;
+      size_of[g] = longest_facet(dt, groups[g]);
+      smallest = std::min(smallest, size_of[g]);
+      if (s.outside[groups[g][0]]) smallest_outside = std::min(smallest_outside, size_of[g]);
+    }
+    const auto seen = visits.find(x);
+    const int visited = seen == visits.end() ? 0 : seen->second;
+    using Rank = std::tuple<bool, bool, bool, bool, bool, std::size_t, CellId>;  // lower is preferred
+    Rank best_rank{};
+    for (int g = 0; g < int(groups.size()); ++g) {
+      if (size_of[g] < 0) continue;
+      if (avoid && std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) {
+            return std::find(avoid->begin(), avoid->end(), c) != avoid->end();
+          }))
+        continue;
+      // A vertex visited again and again is in a cycle with its neighbours: from then on,
+      // avoid undoing an earlier flip of this run. For a few more visits, not by filling open
+      // space, though: there every other group often undoes one, and the fill bridged a
+      // concavity or made a handle, while the neighbours' next choices often end the cycle
+      // (decisions-3d-surface.md, "Open space in a cycle").
+      const bool undoing = cycle && undoes(groups[g]);
+      const bool pocket = s.outside[groups[g][0]] && size_of[g] == smallest;
+      const bool open_space =
+          s.outside[groups[g][0]] && size_of[g] > kOpenSpaceRatio * kOpenSpaceRatio * smallest_outside;
+      const bool wait = cycle && visited <= kOpenSpaceVisits && open_space;
+      const Rank rank{wait, undoing, keep_points && !pocket && buries_a_point(groups[g]),
+                      !s.outside[groups[g][0]], open_space, groups[g].size(), groups[g][0]};
+      if (choice.best < 0 || rank < best_rank) choice.best = g, best_rank = rank;
+    }
+    return choice;
+  };
+  // Whether flipping g leaves some vertex other than v non-manifold, and each such vertex has a
+  // choice (with the cycle rule, not g's cells) whose longest facet is kCheaperWayOut times
+  // shorter than sqrt(size) (size: λ²).
+  auto others_have_a_smaller_way_out = [&](VertexId v, const std::vector<CellId>& g, double size) {
+    flip(g);
+    std::vector<VertexId> others;
+    for (CellId c : g)
+      for (VertexId w : dt.cell_v[c])
+        if (w != v && w != inf) others.push_back(w);
+    std::sort(others.begin(), others.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
+    bool any = false, all_smaller = true;
+    for (VertexId w : others) {
+      if (surface_fan_status(s, w, scratch) != FanStatus::non_manifold) continue;
+      any = true;
+      const Choice way = choose(w, true, &g);
+      all_smaller = all_smaller && way.best >= 0 &&
+                    way.size_of[way.best] * (kCheaperWayOut * kCheaperWayOut) < size;
+    }
+    flip(g);
+    return any && all_smaller;
+  };
   // Vertices of a cycle whose next move is a deep carve wait here until the work is done; their
   // neighbours' moves often end the cycle (decisions-3d-surface.md, "Deep carves in a cycle").
   std::set<VertexId> deferred;
@@ -132,44 +215,22 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     }
     std::vector<CellId> changed;
     for (;;) {
-      const auto groups = star_groups(s, v);
-      if (groups.size() <= 2) break;
-      using Rank = std::tuple<bool, bool, bool, bool, bool, std::size_t, CellId>;  // lower is preferred
-      int best = -1;
-      Rank best_rank{};
-      // The outside groups of the smallest cells at v may bury a point: filling such a pocket
-      // beats filling the large cells of open space beside it, which would bridge a concavity
-      // (the buried point is exposed again after sculpturing). And between two outside groups,
-      // the open space beside a pocket is filled last, whatever the counts of their cells (3
-      // cells 0.41 long against a pocket of 4 cells 0.0066 long).
-      std::vector<double> size_of(groups.size(), -1);  // λ² of the group's longest facet, -1: infinite
-      double smallest = std::numeric_limits<double>::infinity(), smallest_outside = smallest;
-      for (std::size_t g = 0; g < groups.size(); ++g) {
-        if (std::any_of(groups[g].begin(), groups[g].end(), [&](CellId c) { return dt.is_infinite(c); }))
-          continue;
-        size_of[g] = longest_facet(dt, groups[g]);
-        smallest = std::min(smallest, size_of[g]);
-        if (s.outside[groups[g][0]]) smallest_outside = std::min(smallest_outside, size_of[g]);
+      const bool cycle = visits[v] > kPatientVisits;
+      Choice choice = choose(v, cycle, nullptr);
+      if (choice.best < 0) break;
+      // A cycle is better broken where that costs less: when the choice without the cycle rule
+      // undoes a flip, and every vertex that undoing leaves non-manifold has a way out much
+      // shorter than v's choice (by longest facet), v undoes it, and their own cycle rule takes
+      // that way (decisions-3d-surface.md, "Breaking a cycle where it costs less").
+      if (cycle) {
+        Choice plain = choose(v, false, nullptr);
+        if (plain.best >= 0 && plain.best != choice.best && undoes(plain.groups[plain.best]) &&
+            others_have_a_smaller_way_out(v, plain.groups[plain.best], choice.size_of[choice.best]))
+          choice = std::move(plain);
       }
-      for (int g = 0; g < int(groups.size()); ++g) {
-        if (size_of[g] < 0) continue;
-        // A vertex visited again and again is in a cycle with its neighbours: from then on,
-        // avoid undoing an earlier flip of this run. For a few more visits, not by filling open
-        // space, though: there every other group often undoes one, and the fill bridged a
-        // concavity or made a handle, while the neighbours' next choices often end the cycle
-        // (decisions-3d-surface.md, "Open space in a cycle").
-        const bool cycle = visits[v] > kPatientVisits;
-        const bool undoes = cycle && std::any_of(groups[g].begin(), groups[g].end(),
-                                                 [&](CellId c) { return flipped.count(c) != 0; });
-        const bool pocket = s.outside[groups[g][0]] && size_of[g] == smallest;
-        const bool open_space =
-            s.outside[groups[g][0]] && size_of[g] > kOpenSpaceRatio * kOpenSpaceRatio * smallest_outside;
-        const bool wait = cycle && visits[v] <= kOpenSpaceVisits && open_space;
-        const Rank rank{wait, undoes, keep_points && !pocket && buries_a_point(groups[g]),
-                        !s.outside[groups[g][0]], open_space, groups[g].size(), groups[g][0]};
-        if (best < 0 || rank < best_rank) best = g, best_rank = rank;
-      }
-      if (best < 0) break;
+      const auto& groups = choice.groups;
+      const auto& size_of = choice.size_of;
+      const int best = choice.best;
       if (!late && visits[v] > kPatientVisits && !s.outside[groups[best][0]] &&
           size_of[best] > kDeepCarveRatio * kDeepCarveRatio * nearest_neighbour2(dt, v)) {
         r.vertices_deferred += deferred.insert(v).second;

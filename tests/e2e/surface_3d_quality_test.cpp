@@ -274,6 +274,28 @@ TEST(Surface3dQuality, PointsUnderAWebComeUpThroughIt) {
   EXPECT_LE(q.truth->hausdorff_relative, 0.01) << "points exposed across the solid";
 }
 
+// A cycle broken at the vertex that reached its 5th visit first filled 7 outside cells with a
+// facet 0.137 long, a cone of faces that long (Hausdorff 0.043). The neighbour whose flips it
+// undid had a way out more than 3 times shorter; the vertex now undoes the flip once more and the
+// neighbour takes that way.
+TEST(Surface3dQuality, DenseUniformSampleBreaksACycleWhereItCostsLess) {
+  const std::string path = test::shared_data_dir() + "/3d/elephant.off";
+  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  const MeshData truth = read_mesh_file(path, true);
+  const PointSet set = uniform_sample(truth, 200000, 1);
+  StageTimer timer;
+  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
+  MeshData mesh;
+  mesh.vertices = set.points;
+  mesh.triangles = r.faces;
+  const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
+  EXPECT_TRUE(q.closed_manifold());
+  EXPECT_EQ(q.topology.components, 1u);
+  EXPECT_EQ(q.topology.genus.value_or(-1), 3);
+  ASSERT_TRUE(q.truth.has_value());
+  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a cone across the open space";
+}
+
 // Fandisk's flat sides are sampled exactly, up to rounding: a point a rounding step below the top
 // side lay under flat inside cells, and the only legal move that exposed it reached the face
 // below, a needle 0.08 long (Hausdorff 0.0221). It comes up through the flat cells now.
