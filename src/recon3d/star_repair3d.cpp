@@ -21,10 +21,10 @@ constexpr double kOpenSpaceRatio = 16;
 // (decisions-3d-surface.md, "Deep carves in a cycle": 16 to 293 times on dense samples).
 constexpr double kDeepCarveRatio = 16;
 // A cycle is broken at a neighbour instead when the neighbour's way out is more than this many
-// times shorter (longest facet) than the vertex's choice (decisions-3d-surface.md, "Breaking a
-// cycle where it costs less": with factor 1, ways out 1.0-2.6 times shorter on a sparse CAD
-// model turned into worse surfaces).
-constexpr double kCheaperWayOut = 3;
+// times shorter (longest facet) than the vertex's choice: a fill, or a carve (decisions-3d-surface.md,
+// "Breaking a cycle where it costs less": with factor 1 for fills, ways out 1.0-2.6 times
+// shorter on a sparse CAD model turned into worse surfaces).
+constexpr double kCheaperWayOutOfAFill = 3, kCheaperWayOutOfACarve = 1.2;
 
 // Groups of the cells around v, connected through triangles at v between cells of equal label;
 // each group sorted.
@@ -179,9 +179,10 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
     return choice;
   };
   // Whether flipping g leaves some vertex other than v non-manifold, and each such vertex has a
-  // choice (with the cycle rule, not g's cells) whose longest facet is kCheaperWayOut times
+  // choice (with the cycle rule, not g's cells) whose longest facet is more than `factor` times
   // shorter than sqrt(size) (size: λ²).
-  auto others_have_a_smaller_way_out = [&](VertexId v, const std::vector<CellId>& g, double size) {
+  auto others_have_a_smaller_way_out = [&](VertexId v, const std::vector<CellId>& g, double size,
+                                           double factor) {
     flip(g);
     std::vector<VertexId> others;
     for (CellId c : g)
@@ -194,8 +195,7 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
       if (surface_fan_status(s, w, scratch) != FanStatus::non_manifold) continue;
       any = true;
       const Choice way = choose(w, true, &g);
-      all_smaller = all_smaller && way.best >= 0 &&
-                    way.size_of[way.best] * (kCheaperWayOut * kCheaperWayOut) < size;
+      all_smaller = all_smaller && way.best >= 0 && way.size_of[way.best] * (factor * factor) < size;
     }
     flip(g);
     return any && all_smaller;
@@ -219,13 +219,16 @@ StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points, std::span<const 
       Choice choice = choose(v, cycle, nullptr);
       if (choice.best < 0) break;
       // A cycle is better broken where that costs less: when the choice without the cycle rule
-      // undoes a flip, and every vertex that undoing leaves non-manifold has a way out much
-      // shorter than v's choice (by longest facet), v undoes it, and their own cycle rule takes
-      // that way (decisions-3d-surface.md, "Breaking a cycle where it costs less").
+      // undoes a flip, and every vertex that undoing leaves non-manifold has a way out shorter
+      // than v's choice (by longest facet; much shorter, if v's choice is a fill), v undoes it,
+      // and their own cycle rule takes that way (decisions-3d-surface.md, "Breaking a cycle where
+      // it costs less").
       if (cycle) {
         Choice plain = choose(v, false, nullptr);
+        const bool carve = !s.outside[choice.groups[choice.best][0]];
         if (plain.best >= 0 && plain.best != choice.best && undoes(plain.groups[plain.best]) &&
-            others_have_a_smaller_way_out(v, plain.groups[plain.best], choice.size_of[choice.best]))
+            others_have_a_smaller_way_out(v, plain.groups[plain.best], choice.size_of[choice.best],
+                                          carve ? kCheaperWayOutOfACarve : kCheaperWayOutOfAFill))
           choice = std::move(plain);
       }
       const auto& groups = choice.groups;

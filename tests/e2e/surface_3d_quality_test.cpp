@@ -296,6 +296,14 @@ TEST(Surface3dQuality, DenseUniformSampleBreaksACycleWhereItCostsLess) {
   EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a cone across the open space";
 }
 
+// The same for a carve: two vertices hand 3 cells back and forth (one fills them as a pocket, the
+// other carves them), and at its 5th visit the first had only a carve of 28 cells with a facet
+// 0.029 long, which made a handle (genus 2). The other's way out, 11 cells 0.016 long, is taken
+// instead.
+TEST(Surface3dQuality, DenseUniformSampleBreaksACycleWhereACarveCostsLess) {
+  expect_dense_sample_not_bridged("knot", 100000, 1, 1);
+}
+
 // Fandisk's flat sides are sampled exactly, up to rounding: a point a rounding step below the top
 // side lay under flat inside cells, and the only legal move that exposed it reached the face
 // below, a needle 0.08 long (Hausdorff 0.0221). It comes up through the flat cells now.

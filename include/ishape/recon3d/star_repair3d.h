@@ -32,11 +32,12 @@ struct StarRepair3d {
 // whatever the criteria above, and up to its 8th visit open space comes after those. Unless
 // undoing is cheaper there: when the group it would change without the cycle rule undoes a flip,
 // and every vertex that change leaves non-manifold has a choice of its own (with the cycle rule,
-// not that group) whose longest facet is more than 3 times shorter than the vertex's choice's,
-// the vertex undoes the flip. And when its choice is then a carve deep into the solid (a longest facet over 16 times its
-// distance to its nearest neighbour), it waits until no other vertex needs a visit, and the
-// cycle rule decides alone at that visit. Vertices are visited smallest id first and revisited when a cell of
-// theirs changes, so the result depends on the labels alone.
+// not that group) whose longest facet is more than 1.2 times shorter than the vertex's choice's
+// (3 times, if the choice is a fill), the vertex undoes the flip. And when its choice is then a
+// carve deep into the solid (a longest facet over 16 times its distance to its nearest
+// neighbour), it waits until no other vertex needs a visit, and the cycle rule decides alone at
+// that visit. Vertices are visited smallest id first and revisited when a cell of theirs changes,
+// so the result depends on the labels alone.
 //
 // `seeds`: visit only these vertices (and those of the cells that change), instead of all.
 StarRepair3d repair_stars_3d(LabelState3d& s, bool keep_points,
