@@ -18,6 +18,7 @@ add_executable(ishape_tests
   core/max_flow_test.cpp
   core/morton_test.cpp
   core/small_counts_test.cpp
+  core/stage_timer_test.cpp
   io/read_points_test.cpp
   delaunay/flat_dt2_test.cpp
   delaunay/growing_dt3_test.cpp

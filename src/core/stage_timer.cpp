@@ -5,6 +5,7 @@
 namespace ishape {
 
 void StageTimer::start(std::string stage) {
+  if (stage == running_) return;  // already running: one entry, one announcement
   stop();
   running_ = std::move(stage);
   if (progress_) std::fprintf(stderr, "ishape: %s ...\n", running_.c_str());
