@@ -21,6 +21,10 @@ void StageTimer::stop() {
   running_.clear();
 }
 
+void StageTimer::note(const std::string& line) const {
+  if (progress_) std::fprintf(stderr, "ishape: %s\n", line.c_str());
+}
+
 double StageTimer::total() const {
   double t = 0;
   for (const auto& [name, s] : done_) t += s;

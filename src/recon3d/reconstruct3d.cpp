@@ -147,6 +147,7 @@ Reconstruction3d reconstruct_3d(const FlatDt3& dt, const Reconstruct3dOptions& o
   timer.start("extract");
   const std::size_t left = vertices_off_surface(s).size();
   if (left > 0) {
+    timer.note(std::to_string(left) + " point(s) off the surface; the later stages again, inflating first");
     Reconstruction3d other = before_later;
     LabelState3d t{&dt, segmented};
     later_stages(other, t, true);

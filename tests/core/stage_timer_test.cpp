@@ -10,6 +10,7 @@ TEST(StageTimer, RestartingTheRunningStageKeepsOneEntry) {
   timer.start("a");
   timer.start("b");
   timer.start("b");  // e.g. the extract stage entered again on the way out
+  timer.note("a note is no stage");
   timer.start("a");  // a stage that really runs again gets a second entry
   timer.stop();
   timer.stop();  // nothing running: no entry

@@ -15,6 +15,8 @@ class StageTimer {
 
   void start(std::string stage);
   void stop();  // ends the running stage, if any
+  // A line on stderr when progress is on (why a run takes another turn, say).
+  void note(const std::string& line) const;
   const std::vector<std::pair<std::string, double>>& seconds() const { return done_; }
   double total() const;
   void set_progress(bool on) { progress_ = on; }
