@@ -205,7 +205,11 @@ static PointSet uniform_sample(const MeshData& mesh, std::size_t n, std::uint64_
 
 // A dense uniform sample of a shared mesh, the easiest input: one closed piece of the truth's
 // genus through every point, and no bridge across a concavity.
-void expect_dense_sample_not_bridged(const char* model, std::size_t n, std::uint64_t seed, long long genus) {
+// `all_points`: every point on the surface too; `hausdorff`: the bar (relative), `defect` what
+// exceeding it means.
+void expect_dense_sample_not_bridged(const char* model, std::size_t n, std::uint64_t seed, long long genus,
+                                     bool all_points = true, double hausdorff = 0.005,
+                                     const char* defect = "a bridge across a concavity") {
   const std::string path = test::shared_data_dir() + "/3d/" + model + ".off";
   if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
   const MeshData truth = read_mesh_file(path, true);
@@ -219,9 +223,9 @@ void expect_dense_sample_not_bridged(const char* model, std::size_t n, std::uint
   EXPECT_TRUE(q.closed_manifold());
   EXPECT_EQ(q.topology.components, 1u);
   EXPECT_EQ(q.topology.genus.value_or(-1), genus);
-  EXPECT_TRUE(r.off_surface.empty());
+  if (all_points) EXPECT_TRUE(r.off_surface.empty());
   ASSERT_TRUE(q.truth.has_value());
-  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << model << ": a bridge across a concavity";
+  EXPECT_LE(q.truth->hausdorff_relative, hausdorff) << model << ": " << defect;
 }
 
 // At one vertex the star repair had a small outside pocket (whose filling buries a point) beside
@@ -257,21 +261,7 @@ TEST(Surface3dQuality, DenseUniformSampleDefersDeepCarvesInACycle) {
 // exposed them across the solid, under the fillet beside the side (faces 0.056 long, Hausdorff
 // 0.0122); the legal move with the shortest surface triangles exposes them through the web.
 TEST(Surface3dQuality, PointsUnderAWebComeUpThroughIt) {
-  const std::string path = test::shared_data_dir() + "/3d/fandisk.off";
-  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
-  const MeshData truth = read_mesh_file(path, true);
-  const PointSet set = uniform_sample(truth, 100000, 1);
-  StageTimer timer;
-  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
-  MeshData mesh;
-  mesh.vertices = set.points;
-  mesh.triangles = r.faces;
-  const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
-  EXPECT_TRUE(q.closed_manifold());
-  EXPECT_EQ(q.topology.components, 1u);
-  EXPECT_EQ(q.topology.genus.value_or(-1), 0);
-  ASSERT_TRUE(q.truth.has_value());
-  EXPECT_LE(q.truth->hausdorff_relative, 0.01) << "points exposed across the solid";
+  expect_dense_sample_not_bridged("fandisk", 100000, 1, 0, false, 0.01, "points exposed across the solid");
 }
 
 // A cycle broken at the vertex that reached its 5th visit first filled 7 outside cells with a
@@ -279,21 +269,7 @@ TEST(Surface3dQuality, PointsUnderAWebComeUpThroughIt) {
 // undid had a way out more than 3 times shorter; the vertex now undoes the flip once more and the
 // neighbour takes that way.
 TEST(Surface3dQuality, DenseUniformSampleBreaksACycleWhereItCostsLess) {
-  const std::string path = test::shared_data_dir() + "/3d/elephant.off";
-  if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
-  const MeshData truth = read_mesh_file(path, true);
-  const PointSet set = uniform_sample(truth, 200000, 1);
-  StageTimer timer;
-  const Reconstruction3d r = reconstruct_3d(delaunay_3d(set.points, 2), {}, timer);
-  MeshData mesh;
-  mesh.vertices = set.points;
-  mesh.triangles = r.faces;
-  const SurfaceQuality q = surface_quality(mesh, set.points, &truth, 30000);
-  EXPECT_TRUE(q.closed_manifold());
-  EXPECT_EQ(q.topology.components, 1u);
-  EXPECT_EQ(q.topology.genus.value_or(-1), 3);
-  ASSERT_TRUE(q.truth.has_value());
-  EXPECT_LE(q.truth->hausdorff_relative, 0.005) << "a cone across the open space";
+  expect_dense_sample_not_bridged("elephant", 200000, 1, 3, false, 0.005, "a cone across the open space");
 }
 
 // The same for a carve: two vertices hand 3 cells back and forth (one fills them as a pocket, the
