@@ -70,7 +70,22 @@ std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::
     if (dt.is_infinite(c)) outside[c] = 1, layer.push_back(c);
   for (std::uint32_t d = 0; !layer.empty(); ++d) {
     next.clear();
-    for (CellId c : layer) {
+    for (std::size_t k = 0; k < layer.size(); ++k) {
+      const CellId c = layer[k];
+      // The layer's cells lie anywhere in memory: fetch their rows 16 cells ahead, and 8 ahead
+      // what those rows point to (the holes stage, three floods, on 10^6 points: 6.55-6.63 ->
+      // 6.06-6.07 s, the same output).
+      if (k + 16 < layer.size()) {
+        __builtin_prefetch(&dt.cell_t[layer[k + 16]]);
+        __builtin_prefetch(&dt.cell_n[layer[k + 16]]);
+      }
+      if (k + 8 < layer.size()) {
+        const CellId a = layer[k + 8];
+        for (int i = 0; i < 4; ++i) {
+          if (dt.cell_t[a][i] != kNone) __builtin_prefetch(&wall[dt.cell_t[a][i]]);
+          __builtin_prefetch(&outside[dt.cell_n[a][i]]);
+        }
+      }
       if (depth) (*depth)[c] = d;
       for (int i = 0; i < 4; ++i) {
         const TriangleId t = dt.cell_t[c][i];
