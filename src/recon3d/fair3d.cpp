@@ -14,9 +14,9 @@ Fairing3d fair_3d(LabelState3d& s, double min_gain) {
   std::vector<std::array<VertexId, 2>> scratch;
   std::deque<EdgeId> work;
   std::vector<std::uint8_t> queued(dt.num_edges(), 0);
-  for (TriangleId t = 0; t < dt.num_triangles(); ++t)
-    if (s.on_surface(t))
-      for (EdgeId e : dt.tri_e[t]) queued[e] = 1;
+  for_each_surface_triangle(s, [&](TriangleId t) {
+    for (EdgeId e : dt.tri_e[t]) queued[e] = 1;
+  });
   for (EdgeId e = 0; e < dt.num_edges(); ++e)
     if (queued[e]) work.push_back(e);
   while (!work.empty()) {

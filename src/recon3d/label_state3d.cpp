@@ -105,8 +105,7 @@ std::vector<std::uint8_t> flood_outside(const FlatDt3& dt, std::span<const std::
 
 std::vector<TriangleId> surface_triangles(const LabelState3d& s) {
   std::vector<TriangleId> out;
-  for (TriangleId t = 0; t < s.dt->num_triangles(); ++t)
-    if (s.on_surface(t)) out.push_back(t);
+  for_each_surface_triangle(s, [&](TriangleId t) { out.push_back(t); });
   return out;
 }
 

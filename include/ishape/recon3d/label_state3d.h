@@ -26,6 +26,19 @@ struct LabelState3d {
   }
 };
 
+// Calls f(t) for every surface triangle, ascending. A triangle's second cell lies anywhere in
+// memory, so its label is fetched a few triangles ahead (a pass over 1.3·10^7 triangles is
+// bound by those reads).
+template <class F>
+void for_each_surface_triangle(const LabelState3d& s, F&& f) {
+  const FlatDt3& dt = *s.dt;
+  const TriangleId nt = dt.num_triangles();
+  for (TriangleId t = 0; t < nt; ++t) {
+    if (t + 32 < nt) __builtin_prefetch(&s.outside[dt.tri_c[t + 32][1]]);
+    if (s.on_surface(t)) f(t);
+  }
+}
+
 // Calls f(t) once for every finite triangle containing v.
 template <class F>
 void for_each_triangle_at(const FlatDt3& dt, VertexId v, F&& f) {
