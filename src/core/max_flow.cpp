@@ -99,6 +99,7 @@ MaxFlow::Capacity MaxFlow::solve() {
   solved_ = true;
   build_arcs();
   parent_.assign(nodes_, kFree);
+  up_.assign(nodes_, 0);
   next_.assign(nodes_, kNotQueued);
   stamp_.assign(nodes_, 0);
   dist_.assign(nodes_, 0);
@@ -131,6 +132,7 @@ void MaxFlow::grow_and_augment() {
       if (parent_[j] == kFree) {
         in_sink_tree_[j] = sink;
         parent_[j] = sister_[a];
+        up_[j] = i;
         stamp_[j] = stamp_[i];
         dist_[j] = dist_[i] + 1;
         make_active(j);
@@ -141,6 +143,7 @@ void MaxFlow::grow_and_augment() {
         // j is reached by a path no longer than the one it has: take the shorter (a heuristic
         // of the paper; any tree is correct).
         parent_[j] = sister_[a];
+        up_[j] = i;
         stamp_[j] = stamp_[i];
         dist_[j] = dist_[i] + 1;
       }
@@ -168,13 +171,13 @@ void MaxFlow::augment(std::uint32_t bridge) {
   Capacity f = residual_[bridge];  // the residuals fit in 32 bits, the path's minimum too
   path_.clear();
   std::uint32_t s_root = s_end, t_root = t_end;
-  for (std::uint32_t p; (p = parent_[s_root]) != kTerminal; s_root = head_[p]) {
+  for (std::uint32_t p; (p = parent_[s_root]) != kTerminal; s_root = up_[s_root]) {
     f = std::min<Capacity>(f, residual_[sister_[p]]);  // parent -> v
     path_.push_back(s_root), path_.push_back(p);
   }
   f = std::min(f, terminal_[s_root]);
   const std::size_t s_part = path_.size();
-  for (std::uint32_t p; (p = parent_[t_root]) != kTerminal; t_root = head_[p]) {
+  for (std::uint32_t p; (p = parent_[t_root]) != kTerminal; t_root = up_[t_root]) {
     f = std::min<Capacity>(f, residual_[p]);  // v -> parent
     path_.push_back(t_root), path_.push_back(p);
   }
@@ -224,14 +227,15 @@ void MaxFlow::adopt(std::uint32_t i) {
         d = kFar;
         break;
       }
-      v = head_[p];
+      v = up_[v];
     }
     if (d == kFar) continue;
     if (d < best_dist) best = a, best_dist = d;
-    for (std::uint32_t v = j; stamp_[v] != time_; v = head_[parent_[v]]) stamp_[v] = time_, dist_[v] = d--;
+    for (std::uint32_t v = j; stamp_[v] != time_; v = up_[v]) stamp_[v] = time_, dist_[v] = d--;
   }
   if (best != kNotQueued) {
     parent_[i] = best;
+    up_[i] = head_[best];
     stamp_[i] = time_;
     dist_[i] = best_dist + 1;
     return;
@@ -243,7 +247,7 @@ void MaxFlow::adopt(std::uint32_t i) {
     const std::uint32_t p = parent_[j];
     if (p == kFree || in_sink_tree_[j] != sink) continue;
     if ((sink ? residual_[a] : residual_[sister_[a]]) > 0) make_active(j);
-    if (p != kTerminal && p != kOrphan && head_[p] == i) make_orphan(j);
+    if (p != kTerminal && p != kOrphan && up_[j] == i) make_orphan(j);
   }
   parent_[i] = kFree;
 }

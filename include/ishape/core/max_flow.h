@@ -93,6 +93,7 @@ class MaxFlow {
   // the time stamp and distance to the terminal that speed up adoption.
   std::vector<Capacity> terminal_;
   std::vector<std::uint32_t> parent_, next_, stamp_, dist_;
+  std::vector<std::uint32_t> up_;  // the parent node (the head of parent_), when parent_ is an arc
   std::vector<std::uint8_t> in_sink_tree_;
   std::uint32_t active_head_, active_tail_;
   std::vector<std::uint32_t> orphans_, path_;
