@@ -93,7 +93,10 @@ class MaxFlow {
   // the time stamp and distance to the terminal that speed up adoption.
   std::vector<Capacity> terminal_;
   std::vector<std::uint32_t> parent_, next_, stamp_, dist_;
-  std::vector<std::uint32_t> up_;  // the parent node (the head of parent_), when parent_ is an arc
+  // The parent node (the head of parent_, when that is an arc), so that walking a tree reads one
+  // per-node array a step (on 10^6 points the holes stage 5.9-6.1 -> 5.2 s). The arc back as well
+  // (parent_'s sister) gained nothing measurable.
+  std::vector<std::uint32_t> up_;
   std::vector<std::uint8_t> in_sink_tree_;
   std::uint32_t active_head_, active_tail_;
   std::vector<std::uint32_t> orphans_, path_;
