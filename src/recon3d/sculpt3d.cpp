@@ -18,19 +18,26 @@ constexpr int kOutside = 0, kBubble = -1;
 template <class Member, class Joins>
 std::vector<std::uint32_t> components(const FlatDt3& dt, Member member, Joins joins) {
   std::vector<std::uint32_t> comp(dt.num_cells(), kNone);
-  std::vector<CellId> stack;
+  // Breadth first (the components and their numbers do not depend on the order), so the cells to
+  // visit are known ahead and their rows can be fetched early.
+  std::vector<CellId> queue;
   std::uint32_t count = 0;
   for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
     if (!member(c0) || comp[c0] != kNone) continue;
     comp[c0] = count;
-    stack.assign(1, c0);
-    while (!stack.empty()) {
-      const CellId c = stack.back();
-      stack.pop_back();
+    queue.assign(1, c0);
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const CellId c = queue[k];
+      if (k + 16 < queue.size()) {
+        __builtin_prefetch(&dt.cell_n[queue[k + 16]]);
+        __builtin_prefetch(&dt.cell_t[queue[k + 16]]);
+      }
+      if (k + 8 < queue.size())
+        for (CellId d : dt.cell_n[queue[k + 8]]) __builtin_prefetch(&comp[d]);
       for (int i = 0; i < 4; ++i) {
         const CellId d = dt.cell_n[c][i];
         const TriangleId t = dt.cell_t[c][i];
-        if (member(d) && comp[d] == kNone && t != kNone && joins(t)) comp[d] = count, stack.push_back(d);
+        if (member(d) && comp[d] == kNone && t != kNone && joins(t)) comp[d] = count, queue.push_back(d);
       }
     }
     ++count;
