@@ -13,25 +13,9 @@ using geom::operator-;
 
 std::vector<std::uint32_t> label_regions(const FlatDt3& dt, std::span<const std::uint8_t> labels,
                                          std::uint8_t outside, std::uint32_t& count) {
-  std::vector<std::uint32_t> region(dt.num_cells(), kNone);
-  // Breadth first (the regions, and their numbers by smallest cell, do not depend on the order),
-  // so the cells to visit are known ahead and their rows can be fetched early.
-  std::vector<CellId> queue;
-  count = 0;
-  for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
-    if (labels[c0] != outside || region[c0] != kNone) continue;
-    region[c0] = count;
-    queue.assign(1, c0);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      if (k + 16 < queue.size()) __builtin_prefetch(&dt.cell_n[queue[k + 16]]);
-      if (k + 8 < queue.size())
-        for (CellId d : dt.cell_n[queue[k + 8]]) __builtin_prefetch(&labels[d]), __builtin_prefetch(&region[d]);
-      for (CellId d : dt.cell_n[queue[k]])
-        if (labels[d] == outside && region[d] == kNone) region[d] = count, queue.push_back(d);
-    }
-    ++count;
-  }
-  return region;
+  return cell_components(
+      dt, [&](CellId c) { return labels[c] == outside; }, [](TriangleId) { return true; }, &count,
+      [&](CellId c) { __builtin_prefetch(&labels[c]); });
 }
 
 namespace {

@@ -13,38 +13,6 @@ namespace ishape {
 namespace {
 constexpr int kOutside = 0, kBubble = -1;
 
-// Components of the cells with `member(c)`, connected across triangles with `joins(t)`, numbered
-// from 0 in the order of their smallest cell id. kNone for non-members.
-template <class Member, class Joins>
-std::vector<std::uint32_t> components(const FlatDt3& dt, Member member, Joins joins) {
-  std::vector<std::uint32_t> comp(dt.num_cells(), kNone);
-  // Breadth first (the components and their numbers do not depend on the order), so the cells to
-  // visit are known ahead and their rows can be fetched early.
-  std::vector<CellId> queue;
-  std::uint32_t count = 0;
-  for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
-    if (!member(c0) || comp[c0] != kNone) continue;
-    comp[c0] = count;
-    queue.assign(1, c0);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const CellId c = queue[k];
-      if (k + 16 < queue.size()) {
-        __builtin_prefetch(&dt.cell_n[queue[k + 16]]);
-        __builtin_prefetch(&dt.cell_t[queue[k + 16]]);
-      }
-      if (k + 8 < queue.size())
-        for (CellId d : dt.cell_n[queue[k + 8]]) __builtin_prefetch(&comp[d]);
-      for (int i = 0; i < 4; ++i) {
-        const CellId d = dt.cell_n[c][i];
-        const TriangleId t = dt.cell_t[c][i];
-        if (member(d) && comp[d] == kNone && t != kNone && joins(t)) comp[d] = count, queue.push_back(d);
-      }
-    }
-    ++count;
-  }
-  return comp;
-}
-
 // Σ H_e over the surface edges at the given vertices (each edge once).
 double local_mean_curvature(const LabelState3d& s, std::span<const VertexId> vertices) {
   const FlatDt3& dt = *s.dt;
@@ -123,8 +91,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   std::vector<std::array<VertexId, 2>> scratch;
 
   // Inside parts split by the walls; a vertex is thin when surface and inner walls form one fan.
-  const auto inner = components(
-      dt, [&](CellId c) { return !s.outside[c]; }, [&](TriangleId t) { return !wall[t]; });
+  const auto inner = cell_components(
+      dt, [&](CellId c) { return !s.outside[c]; }, [&](TriangleId t) { return t != kNone && !wall[t]; });
   auto kept = [&](TriangleId t) {
     const auto& c = dt.tri_c[t];
     return s.on_surface(t) || (wall[t] && !s.outside[c[0]] && !s.outside[c[1]]);
@@ -249,8 +217,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
   }
 
   // Membranes: what is left of each bubble, face-connected, in the order of its smallest cell.
-  const auto groups = components(
-      dt, [&](CellId c) { return label[c] == kBubble; }, [](TriangleId) { return true; });
+  const auto groups = cell_components(
+      dt, [&](CellId c) { return label[c] == kBubble; }, [](TriangleId t) { return t != kNone; });
   std::vector<std::vector<CellId>> members;
   for (CellId c = 0; c < nc; ++c) {
     if (groups[c] == kNone) continue;
@@ -266,8 +234,8 @@ Sculpture3d sculpt_3d(LabelState3d& s, std::span<const std::uint8_t> wall) {
     const long drop = euler_inside - surface_euler_near(s, vertices, euler_scratch);
     if (drop <= 0) return false;  // no region needed (their count is at least 1)
     if (region.empty()) {
-      region = components(
-          dt, [&](CellId c) { return s.outside[c] && label[c] == kOutside; }, [](TriangleId) { return true; });
+      region = cell_components(
+          dt, [&](CellId c) { return s.outside[c] && label[c] == kOutside; }, [](TriangleId t) { return t != kNone; });
       std::uint32_t count = 0;
       for (std::uint32_t x : region)
         if (x != kNone) count = std::max(count, x + 1);

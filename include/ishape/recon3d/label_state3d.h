@@ -39,6 +39,44 @@ void for_each_surface_triangle(const LabelState3d& s, F&& f) {
   }
 }
 
+// Components of the cells with `member(c)`, connected across the facets with `joins(t)` (t is
+// kNone for a facet between two infinite cells), numbered from 0 in the order of their smallest
+// cell; kNone for non-members. `count` gets their number. Breadth first (the components and
+// their numbers do not depend on the order), so the cells to visit are known ahead and their rows
+// are fetched early (a face-connected walk over 10^6 points' cells is bound by those reads);
+// `fetch(c)` may prefetch what member(c) will read.
+struct NoFetch {
+  void operator()(CellId) const {}
+};
+template <class Member, class Joins, class Fetch = NoFetch>
+std::vector<std::uint32_t> cell_components(const FlatDt3& dt, Member member, Joins joins,
+                                           std::uint32_t* count = nullptr, Fetch fetch = {}) {
+  std::vector<std::uint32_t> comp(dt.num_cells(), kNone);
+  std::vector<CellId> queue;
+  std::uint32_t n = 0;
+  for (CellId c0 = 0; c0 < dt.num_cells(); ++c0) {
+    if (!member(c0) || comp[c0] != kNone) continue;
+    comp[c0] = n;
+    queue.assign(1, c0);
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const CellId c = queue[k];
+      if (k + 16 < queue.size()) {
+        __builtin_prefetch(&dt.cell_n[queue[k + 16]]);
+        __builtin_prefetch(&dt.cell_t[queue[k + 16]]);
+      }
+      if (k + 8 < queue.size())
+        for (CellId d : dt.cell_n[queue[k + 8]]) __builtin_prefetch(&comp[d]), fetch(d);
+      for (int i = 0; i < 4; ++i) {
+        const CellId d = dt.cell_n[c][i];
+        if (comp[d] == kNone && member(d) && joins(dt.cell_t[c][i])) comp[d] = n, queue.push_back(d);
+      }
+    }
+    ++n;
+  }
+  if (count) *count = n;
+  return comp;
+}
+
 // Calls f(t) once for every finite triangle containing v.
 template <class F>
 void for_each_triangle_at(const FlatDt3& dt, VertexId v, F&& f) {
