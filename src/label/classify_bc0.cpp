@@ -5,7 +5,6 @@
 #include "ishape/label/classify_bc0.h"
 
 #include <algorithm>
-#include <bit>
 
 #include "ishape/core/union_find.h"
 
@@ -149,15 +148,18 @@ Bc0Classification classify_bc0(const FlatDt3& dt, std::span<const TriangleId> bc
   // Nodes only for (outside cell, corner at such a vertex): a 4-bit mask per cell and a prefix
   // sum give each its index.
   std::vector<std::uint8_t> split(nc, 0);
+  // Set bits of a 4-bit mask by table: without a popcount instruction in the baseline x86-64
+  // target, std::popcount is a call into libgcc (0.5% of a tiled bc0 run's samples).
+  static constexpr std::uint8_t kBits[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
   std::vector<std::uint32_t> node_base(std::size_t(nc) + 1, 0);
   for (CellId c = 0; c < nc; ++c) {
     if (r.outside[c])
       for (int k = 0; k < 4; ++k)
         if (may_split(dt.cell_v[c][k])) split[c] |= std::uint8_t(1u << k);
-    node_base[c + 1] = node_base[c] + std::uint32_t(std::popcount(unsigned(split[c])));
+    node_base[c + 1] = node_base[c] + kBits[split[c]];
   }
   auto node = [&](CellId c, int k) {
-    return node_base[c] + std::uint32_t(std::popcount(unsigned(split[c]) & ((1u << k) - 1)));
+    return node_base[c] + kBits[split[c] & ((1u << k) - 1)];
   };
   CompactSets groups(node_base[nc]);
   for (CellId c = 0; c < nc; ++c) {
